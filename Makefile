@@ -1,0 +1,51 @@
+# tethered-sim: every target sets up what it needs (virtual environment, install, compile).
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+export PYTHONHASHSEED := 0
+
+.PHONY: all venv generate build check-generated test test-fast sim bench clean
+
+all: build
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e '.[dev]'
+	touch $(STAMP)
+
+venv: $(STAMP)
+
+## generate: derive with SymPy and rewrite generated/*.c (commit the result)
+generate: $(STAMP)
+	$(PY) -m derivation.generate
+
+## build: compile generated/*.c into build/libtethered-<hash>.so (cached by content)
+build: $(STAMP)
+	$(PY) -m tethered_sim._lib
+
+## check-generated: regenerate into a temporary folder and fail on any difference
+check-generated: $(STAMP)
+	@tmp=$$(mktemp -d) && $(PY) -m derivation.generate $$tmp >/dev/null && \
+	if diff -r -q generated $$tmp; then echo "generated/ is fresh"; rm -rf $$tmp; \
+	else echo "generated/ differs from the derivation: run make generate"; rm -rf $$tmp; exit 1; fi
+
+## test: the whole test suite (CI runs this)
+test: build
+	$(PY) -m pytest -q
+
+## test-fast: skip the slow closed-loop scenarios
+test-fast: build
+	$(PY) -m pytest -q -m "not slow"
+
+## sim: the paper's task (case a, observer feedback) into results/
+sim: build
+	$(VENV)/bin/tethered-sim run --out results
+
+## bench: performance figures (printed and written to bench.json)
+bench: build
+	$(PY) bench/bench.py
+
+clean:
+	rm -rf build results .pytest_cache

@@ -1,0 +1,153 @@
+"""`make generate`: derive everything with SymPy and write generated/*.c and manifest.json.
+
+Usage: python -m derivation.generate [OUT_DIR]   (default: generated/)
+Layouts (dense vectors, matrices row-major) are recorded in manifest.json and
+mirrored by tethered_sim/layout.py.
+"""
+from __future__ import annotations
+
+import json
+import sys
+import time
+from pathlib import Path
+
+from dataclasses import dataclass
+
+import casadi as ca
+
+from . import decoupling, flatness, observer, truth
+from .codegen import CSE, arithmetic_ops, source_stamp, sx_function, write_c
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@dataclass
+class Spec:
+    """One generated function straight from a SymPy program: leaf inputs and output expressions."""
+
+    module: str
+    name: str
+    program: object
+    inputs: list       # [(name, [leaf symbols])]
+    outputs: list      # [(name, [expressions])]
+
+    def function(self) -> ca.Function:
+        return sx_function(self.name, self.program, self.inputs, self.outputs)
+
+
+def specs() -> dict[str, Spec]:
+    """The SymPy-level functions (tests evaluate these against the compiled C)."""
+    C = decoupling.derive()
+    lv, o = C.leaves, C.outer
+    base = [("x_bar", lv["x_bar"]), ("platform", lv["platform"]), ("params", lv["params"])]
+    yd = list(o["yd_q"]) + list(o["yd_fp"])
+    gains = list(o["K_q"]) + list(o["K_fp"]) + list(o["K_I"])
+    M = observer.derive_model()
+    F = flatness.derive()
+    A = observer.derive_attitude()
+    a = A.inputs
+    T = truth.derive()
+    t = T.inputs
+    Rl = truth.derive_relative()
+    r = Rl.inputs
+    out = [
+        Spec("decoupling", "decoupling", C.P, base,
+             [("b_bar", list(C.b_bar)), ("E_bar", list(C.E_bar)), ("y", C.y_derivs[0]),
+              ("y_dot", C.y_derivs[1]), ("q_ddd", C.y_derivs[3])]),
+        Spec("decoupling", "control_parts", C.P,
+             [base[0], base[1], ("yd", yd), ("s_int", list(o["s_int"])), ("gains", gains), base[2]],
+             [("b_bar", list(C.b_bar)), ("E_bar", list(C.E_bar)), ("v", list(o["v"])),
+              ("xi", list(o["xi"]))]),
+        Spec("model", "model", M.P, base, [("Y", list(M.Y))]),
+        Spec("flatness", "flatness", F.P,
+             [("yd", list(F.yd_q) + list(F.yd_fp)), base[1], base[2]],
+             [("x_bar", F.x_bar), ("u", F.u), ("u_bar", F.u_bar)]),
+        Spec("observer", "attitude", A.P,
+             [("R_C", a["R_C"]), ("w_34", [a["w_3"], a["w_4"]]), ("w_5", a["w_5"]), ("w_7", a["w_7"]),
+              ("f_R", [a["f_R"]]), ("m_R", [a["m_R"]]), ("h_W", a["h_W"])],
+             [("R_R", list(A.R_R)), ("w_8", [A.w_8]), ("s1_x_h", [A.s1_cross_h])]),
+        Spec("truth", "truth", T.P,
+             [("x", t["x"]), ("u", t["u"]), ("platform_w", t["platform"]), ("params_t", t["params"])],
+             [("x_dot", T.x_dot), ("f_L", [T.f_L]), ("acc", list(T.acc)), ("l", [T.l]),
+              ("l_dot", [T.l_dot])]),
+        Spec("truth", "relative", Rl.P,
+             [("x", r["x"]), ("p_C", r["p_C"]), ("p_C_dot", r["p_C_dot"]), ("R_C", r["R_C"]),
+              ("w_C", r["w_C"]), ("o", r["o"])],
+             [("q", Rl.q), ("q_dot", Rl.q_dot), ("R_R", Rl.R_R)]),
+    ]
+    return {s.name: s for s in out}
+
+
+def control_function(parts: ca.Function) -> ca.Function:
+    """The law (16): u_bar = E_bar^-1 (v - b_bar), E_bar solved numerically (5x5), not inverted symbolically."""
+    ins = [ca.SX.sym(parts.name_in(i), parts.nnz_in(i)) for i in range(parts.n_in())]
+    b_bar, E_flat, v, xi = parts(*ins)
+    E = ca.reshape(E_flat, 5, 5).T                      # row-major -> matrix
+    u_bar = ca.solve(E, v - b_bar)
+    return ca.Function("control", ins, [u_bar, xi],
+                       [parts.name_in(i) for i in range(parts.n_in())], ["u_bar", "xi"], CSE)
+
+
+def observer_function(model: ca.Function) -> ca.Function:
+    """High-gain observer (21): z_hat_dot = A z + B sigma(z, u, W_R, w_1) + H (w_z - C z)."""
+    z = ca.SX.sym("z_hat", 6)                 # (l, l_dot, phi, phi_dot, delta, delta_dot)
+    R_hat = ca.SX.sym("R_hat", 9)
+    fu = ca.SX.sym("f_tau", 2)                # f_R, tau_W_bar
+    plat = ca.SX.sym("platform", 33)
+    w_z = ca.SX.sym("w_z", 3)
+    par = ca.SX.sym("params", 6)
+    hgo = ca.SX.sym("hgo", 2)                 # alpha_1/eps, alpha_2/eps^2
+    x_hat = ca.vertcat(z[0], z[2], z[4], z[1], z[3], z[5], R_hat, ca.SX.zeros(3), fu[0], 0, fu[1], 0)
+    sigma = model(x_hat, plat, par)[0:3]
+    zdot = []
+    for i in range(3):
+        e = w_z[i] - z[2 * i]
+        zdot += [z[2 * i + 1] + hgo[0] * e, sigma[i] + hgo[1] * e]
+    return ca.Function("observer_rhs", [z, R_hat, fu, plat, w_z, par, hgo], [ca.vertcat(*zdot)],
+                       ["z_hat", "R_hat", "f_tau", "platform", "w_z", "params", "hgo"], ["z_hat_dot"], CSE)
+
+
+def build_functions() -> dict[str, list[ca.Function]]:
+    """All generated functions, grouped by the C file (named for its derivation module)."""
+    sp_ = specs()
+    fn = {name: s.function() for name, s in sp_.items()}
+    return {
+        "decoupling": [fn["decoupling"], control_function(fn["control_parts"])],
+        "model": [fn["model"]],
+        "flatness": [fn["flatness"]],
+        "observer": [fn["attitude"], observer_function(fn["model"])],
+        "truth": [fn["truth"], fn["relative"]],
+    }
+
+
+def manifest(groups: dict[str, list[ca.Function]], stamp: str) -> dict:
+    funcs = {}
+    for module, fs in groups.items():
+        for f in fs:
+            funcs[f.name()] = {
+                "file": f"{module}.c",
+                "inputs": [[f.name_in(i), f.nnz_in(i)] for i in range(f.n_in())],
+                "outputs": [[f.name_out(i), f.nnz_out(i)] for i in range(f.n_out())],
+                "arithmetic_ops": arithmetic_ops(f),
+            }
+    return {"stamp": stamp, "functions": funcs}
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    out = Path(argv[0]) if argv else ROOT / "generated"
+    t0 = time.perf_counter()
+    stamp = source_stamp()
+    groups = build_functions()
+    for module, fs in groups.items():
+        write_c(out, module, fs, stamp)
+    man = manifest(groups, stamp)
+    (out / "manifest.json").write_text(json.dumps(man, indent=2, sort_keys=True) + "\n")
+    for name, info in sorted(man["functions"].items()):
+        print(f"  {name:14s} {info['arithmetic_ops']:6d} ops  ({info['file']})")
+    print(f"generated {len(groups)} files into {out} in {time.perf_counter() - t0:.1f} s (stamp {stamp})")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

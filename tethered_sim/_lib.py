@@ -1,0 +1,144 @@
+"""Build (cached) and load the shared library compiled from generated/*.c.
+
+The library is named by a hash of the C sources and the compiler flags, so it
+is rebuilt exactly when the generated C changes. Nothing here imports SymPy.
+`python -m tethered_sim._lib` builds it (used by `make build`).
+"""
+from __future__ import annotations
+
+import functools
+import hashlib
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+GENERATED = ROOT / "generated"
+BUILD = Path(os.environ.get("TETHERED_SIM_BUILD", ROOT / "build"))
+CFLAGS = ["-O3", "-fPIC", "-shared", "-fno-math-errno"]
+
+
+def _sources() -> list[Path]:
+    srcs = sorted(GENERATED.glob("*.c"))
+    if not srcs:
+        raise RuntimeError(f"no generated C in {GENERATED}: run `make generate`")
+    return srcs
+
+
+def library_path() -> Path:
+    """Path of the compiled library for the current generated sources (not built)."""
+    h = hashlib.sha256(" ".join(CFLAGS).encode())
+    for src in _sources():
+        h.update(src.name.encode())
+        h.update(src.read_bytes())
+    return BUILD / f"libtethered-{h.hexdigest()[:12]}.so"
+
+
+def build(verbose: bool = False) -> Path:
+    """Compile generated/*.c into the shared library unless the cached one is current."""
+    target = library_path()
+    if target.exists():
+        return target
+    cc = os.environ.get("CC", "gcc")
+    if shutil.which(cc) is None:
+        raise RuntimeError(f"C compiler {cc!r} not found: install gcc or set CC")
+    BUILD.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(suffix=".so", dir=BUILD)
+    os.close(fd)
+    cmd = [cc, *CFLAGS, "-o", tmp, *map(str, _sources()), "-lm"]
+    if verbose:
+        print(" ".join(cmd))
+    try:
+        subprocess.run(cmd, check=True, capture_output=not verbose)
+        os.replace(tmp, target)          # atomic: concurrent builders never see half a file
+    except subprocess.CalledProcessError as err:
+        raise RuntimeError(f"compiling the generated C failed:\n{err.stderr.decode()}") from err
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+    for old in BUILD.glob("libtethered-*.so"):
+        if old != target:
+            old.unlink(missing_ok=True)
+    return target
+
+
+@functools.cache
+def manifest() -> dict:
+    return json.loads((GENERATED / "manifest.json").read_text())
+
+
+@functools.cache
+def function(name: str) -> ca.Function:
+    """The compiled CasADi function `name` (ordinary call path: for tests and set-up)."""
+    if name not in manifest()["functions"]:
+        raise KeyError(f"no generated function {name!r}")
+    return ca.external(name, str(build()))
+
+
+class FastCall:
+    """Low-overhead evaluation through Function.buffer(): fixed numpy buffers, no conversion.
+
+    Write inputs into `self.inp[i]` (in place) and call `self()`; outputs are
+    in `self.out[j]`. About 1 µs per call instead of 20-45 µs for f(*args).
+    """
+
+    def __init__(self, name: str):
+        self.f = function(name)
+        self.inp = [np.zeros(self.f.nnz_in(i)) for i in range(self.f.n_in())]
+        self.out = [np.zeros(self.f.nnz_out(i)) for i in range(self.f.n_out())]
+        self._buf, self.eval = self.f.buffer()   # self.eval(): the bare call for hot loops
+        for i, a in enumerate(self.inp):
+            self._buf.set_arg(i, memoryview(a))
+        for i, a in enumerate(self.out):
+            self._buf.set_res(i, memoryview(a))
+
+    def bind_input(self, i: int, array: np.ndarray) -> None:
+        """Point input i at a caller-owned contiguous float64 array (no copy per call)."""
+        if array.dtype != np.float64 or not array.flags.c_contiguous or array.size != self.f.nnz_in(i):
+            raise ValueError(f"{self.f.name()}: input {i} needs a contiguous float64 array of "
+                             f"size {self.f.nnz_in(i)}")
+        self.inp[i] = array
+        self._buf.set_arg(i, memoryview(array))
+
+    def __call__(self) -> None:
+        self.eval()
+
+
+def main() -> int:
+    path = build(verbose="-v" in sys.argv)
+    print(f"library: {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
+
+
+def evaluate(name: str, *args) -> list[np.ndarray]:
+    """Evaluate generated function `name` on numpy inputs (ordinary path), checking finiteness.
+
+    Raises NonFiniteError naming the function and the input or output.
+    """
+    from .errors import NonFiniteError
+
+    f = function(name)
+    arrs = []
+    for i, a in enumerate(args):
+        a = np.asarray(a, dtype=float).ravel()
+        if a.size != f.nnz_in(i):
+            raise ValueError(f"{name}: input {f.name_in(i)!r} needs {f.nnz_in(i)} values, got {a.size}")
+        if not np.all(np.isfinite(a)):
+            raise NonFiniteError(f"{name}: non-finite value in input {f.name_in(i)!r}: {a}")
+        arrs.append(a)
+    res = [np.array(r, dtype=float).ravel() for r in f.call(arrs)]
+    for j, r in enumerate(res):
+        if not np.all(np.isfinite(r)):
+            raise NonFiniteError(f"{name}: non-finite result {f.name_out(j)!r}")
+    return res
