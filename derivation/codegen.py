@@ -112,8 +112,13 @@ def sx_function(name: str, program: Program, inputs: list[tuple[str, list]],
     return ca.Function(name, sx_in, sx_out, names_in, names_out, CSE)
 
 
-def arithmetic_ops(f: ca.Function) -> int:
-    """Number of arithmetic instructions of an SX function (inputs, outputs, constants excluded)."""
+def arithmetic_ops(f: ca.Function) -> int | None:
+    """Number of arithmetic instructions of an SX function (inputs, outputs, constants excluded).
+
+    None for composed (MX) functions, whose instructions are calls.
+    """
+    if not f.is_a("SXFunction"):
+        return None
     skip = {ca.OP_INPUT, ca.OP_OUTPUT, ca.OP_CONST, ca.OP_PARAMETER, ca.OP_ASSIGN}
     return sum(1 for k in range(f.n_instructions()) if f.instruction_id(k) not in skip)
 
@@ -138,7 +143,9 @@ def banner(module: str, stamp: str, functions: list[ca.Function]) -> str:
     for f in functions:
         ins = ", ".join(f"{f.name_in(i)}[{f.nnz_in(i)}]" for i in range(f.n_in()))
         outs = ", ".join(f"{f.name_out(i)}[{f.nnz_out(i)}]" for i in range(f.n_out()))
-        lines.append(f" *   {f.name()}({ins}) -> ({outs}); {arithmetic_ops(f)} arithmetic ops")
+        ops = arithmetic_ops(f)
+        cost = f"{ops} arithmetic ops" if ops is not None else "composed of the functions above"
+        lines.append(f" *   {f.name()}({ins}) -> ({outs}); {cost}")
     lines.append(" */")
     return "\n".join(lines) + "\n"
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-from . import decoupling, flatness, observer, truth
+from . import decoupling, flatness, observer, step, truth
 from .codegen import CSE, arithmetic_ops, source_stamp, sx_function, write_c
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -111,12 +111,15 @@ def build_functions() -> dict[str, list[ca.Function]]:
     """All generated functions, grouped by the C file (named for its derivation module)."""
     sp_ = specs()
     fn = {name: s.function() for name, s in sp_.items()}
+    fn["control"] = control_function(fn["control_parts"])
+    fn["observer_rhs"] = observer_function(fn["model"])
     return {
-        "decoupling": [fn["decoupling"], control_function(fn["control_parts"])],
+        "decoupling": [fn["decoupling"], fn["control"]],
         "model": [fn["model"]],
         "flatness": [fn["flatness"]],
-        "observer": [fn["attitude"], observer_function(fn["model"])],
+        "observer": [fn["attitude"], fn["observer_rhs"]],
         "truth": [fn["truth"], fn["relative"]],
+        "step": step.build(fn),
     }
 
 
@@ -144,7 +147,8 @@ def main(argv: list[str] | None = None) -> int:
     man = manifest(groups, stamp)
     (out / "manifest.json").write_text(json.dumps(man, indent=2, sort_keys=True) + "\n")
     for name, info in sorted(man["functions"].items()):
-        print(f"  {name:14s} {info['arithmetic_ops']:6d} ops  ({info['file']})")
+        ops = info["arithmetic_ops"]
+        print(f"  {name:18s} {'composed' if ops is None else ops:>8} ops  ({info['file']})")
     print(f"generated {len(groups)} files into {out} in {time.perf_counter() - t0:.1f} s (stamp {stamp})")
     return 0
 

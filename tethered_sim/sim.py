@@ -1,0 +1,265 @@
+"""Closed-loop simulation of Sec. V: a thin Python loop over the generated fused step.
+
+Per run: platform motion and desired outputs are sampled (exactly, by jets) on
+the step grid and its midpoints, the plan is checked with the flatness map, the
+initial state is built from the flat map plus the configured errors, and the
+loop calls the generated chunk function (CHUNK RK4 steps of controller,
+compensator, observer and truth per call) through the buffer fast path.
+Layouts are those of derivation/step.py.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import layout, sensors
+from ._lib import FastCall, function, manifest
+from .control import Gains
+from .layout import Params
+from .observer import hgo_gains
+from .platform import make_platform
+from .plant import truth_state
+from .results import LOG_COLUMNS, metrics as compute_metrics
+from .rotations import R_to_quat
+from .trajectory import make_trajectory
+
+N_X, N_C, N_EXO, N_NOISE, N_PAR, N_LOG, N_FLAGS = 13, 32, 75, 12, 43, 34, 13
+CODE_SLACK, CODE_THRUST, CODE_SINGULAR, CODE_NONFINITE = 1, 2, 4, 8
+PLAN_CHECK_PERIOD = 0.01     # s: the desired trajectory is checked with the flat map at 100 Hz
+
+
+class InputError(ValueError):
+    """Bad input detected before the loop starts (infeasible plan, inconsistent settings)."""
+
+
+@dataclass
+class SimResult:
+    log: np.ndarray                  # (rows, len(LOG_COLUMNS))
+    status: str                      # "ok" or the stop reason with its time
+    params: dict                     # physical parameters the truth used
+    metrics: dict
+    wall_time: float
+    stopped_at: float | None = None
+    extra: dict = field(default_factory=dict)
+
+
+def nominal_params(cfg: dict) -> Params:
+    v, w, e = cfg["vehicle"], cfg["winch"], cfg["environment"]
+    return Params(m_R=v["m_R"], J_R=tuple(v["J_R"]), r_W=w["r_W"], J_W=w["J_W"], g=e["g"])
+
+
+def truth_params(cfg: dict) -> Params:
+    n, s = nominal_params(cfg), cfg["truth"]
+    return Params(m_R=n.m_R * s["m_R_scale"], J_R=tuple(j * s["J_R_scale"] for j in n.J_R),
+                  r_W=n.r_W * s["r_W_scale"], J_W=n.J_W * s["J_W_scale"], g=n.g)
+
+
+def gains_of(cfg: dict) -> Gains:
+    c = cfg["controller"]
+    return Gains(tuple(c["poles_q"]), tuple(c["poles_fpsi"]), bool(c["integral"]), float(c["integral_pole"]))
+
+
+def exo_rows(t: np.ndarray, platform, trajectory, known_derivatives: int = 3) -> tuple[np.ndarray, object, object]:
+    """(N, 75) step inputs at times t; the controller's platform copy keeps `known_derivatives`."""
+    ps = platform.sample(t)
+    ds = trajectory.sample(t, ps)
+    plat = layout.platform_rows(ps)
+    if known_derivatives < 3:
+        for k in range(known_derivatives + 1, 4):       # zero v_C^(k), w_C^(k) (case c)
+            plat[:, 9 + 3 * k: 12 + 3 * k] = 0.0
+            plat[:, 21 + 3 * k: 24 + 3 * k] = 0.0
+    n = len(t)
+    rows = np.hstack([plat, ps.p, ps.p_dot, ps.p_ddot, ps.R.reshape(n, 9), ps.w[:, 0, :],
+                      layout.yd_rows(ds)])
+    return np.ascontiguousarray(rows), ps, ds
+
+
+def check_plan(yd: np.ndarray, plat: np.ndarray, t: np.ndarray, params: Params, limits: dict) -> np.ndarray:
+    """Flatness check of the desired trajectory; returns the nominal inputs (N, 5) or raises InputError."""
+    n = len(t)
+    f = function("flatness").map(n)
+    x_bar, u, _ = (np.asarray(a) for a in f(yd.T, plat.T, np.tile(params.vector()[:, None], (1, n))))
+    x_bar, u = x_bar.T, u.T
+    checks = [
+        (~np.isfinite(u).all(axis=1) | ~np.isfinite(x_bar).all(axis=1), "the flat map is undefined"),
+        (yd[:, 0] <= 0, "desired link length l <= 0"),
+        (np.abs(yd[:, 10]) >= limits["delta_max"], f"|delta| >= limits.delta_max = {limits['delta_max']} rad"),
+        (yd[:, 15] <= 0, "desired tension f_L <= 0"),
+        (u[:, 0] <= 0, "nominal thrust f_R <= 0"),
+        (u[:, 0] > limits["thrust_max"], f"nominal thrust above limits.thrust_max = {limits['thrust_max']} N"),
+        (np.abs(u[:, 4]) * params.r_W > limits["winch_torque_max"],
+         f"nominal winch torque above limits.winch_torque_max = {limits['winch_torque_max']} N m"),
+    ]
+    for bad, what in checks:
+        if bad.any():
+            k = int(np.argmax(bad))
+            detail = (f" (l = {yd[k, 0]:.4g} m, delta = {yd[k, 10]:.4g} rad, f_L = {yd[k, 15]:.4g} N, "
+                      f"f_R = {u[k, 0]:.4g} N, tau_W = {u[k, 4] * params.r_W:.4g} N m)")
+            raise InputError(f"planned trajectory infeasible at t = {t[k]:.3f} s: {what}{detail}")
+    return u
+
+
+def _par_vector(cfg, nom: Params, tru: Params, gains: Gains) -> np.ndarray:
+    obs = cfg["observer"]
+    par = np.concatenate([nom.vector(), tru.vector(), cfg["vehicle"]["link_offset"], gains.vector(),
+                          hgo_gains(obs["roots"], obs["epsilon"]), cfg["environment"]["h_W"],
+                          [1.0 if cfg["sim"]["feedback"] == "observer" else 0.0,
+                           1.0 if cfg["sim"]["on_slack"] == "stop" else 0.0]])
+    assert par.size == N_PAR
+    return par
+
+
+def initial_state(cfg, exo0: np.ndarray, nom: Params, tru: Params):
+    """Truth x (13) and controller c (32) at t0: the flat state of the plan plus the configured errors."""
+    init = cfg["initial"]
+    yd0, plat0 = exo0[54:75], exo0[0:33]
+    x_bar, u, _ = (np.asarray(a).ravel() for a in function("flatness")(yd0, plat0, nom.vector()))
+    x_bar[0:3] += init["q_error"]
+    x_bar[3:6] += init["q_dot_error"]
+    if not x_bar[0] > 0:
+        raise InputError(f"initial.q_error makes the initial link length l = {x_bar[0]:.4g} m <= 0")
+    p_C, R_C, w_C = exo0[33:36], exo0[42:51].reshape(3, 3), exo0[51:54]
+    v_C = R_C.T @ exo0[36:39]
+    x = truth_state(x_bar, p_C, R_C, v_C, w_C, cfg["vehicle"]["link_offset"])
+    z_true = x_bar[[0, 3, 1, 4, 2, 5]]
+    z_hat = z_true + np.asarray(init["estimate_error"], dtype=float)
+    c = np.zeros(N_C)
+    c[0:4] = x_bar[18:22]
+    c[4:10] = z_hat
+    c[15:20] = u
+    return x, c
+
+
+def _status(code: int, diag: np.ndarray, t: float) -> str:
+    parts = []
+    if code & CODE_NONFINITE:
+        parts.append("non-finite state")
+    if code & CODE_SINGULAR:
+        parts.append(f"singular configuration (l = {diag[2]:.4g} m, cos(delta) = {diag[3]:.3g}, "
+                     f"w_8 = {diag[4]:.3g} N, |s_1 x h| = {diag[5]:.3g})")
+    if code & CODE_THRUST:
+        parts.append(f"thrust f_R = {diag[1]:.4g} N <= 0")
+    if code & CODE_SLACK:
+        parts.append(f"slack link (f_L = {diag[0]:.4g} N <= 0)")
+    return "; ".join(parts) + f" at t = {t:.3f} s"
+
+
+def run_simulation(cfg: dict, case: str = "a", progress=None) -> SimResult:
+    """Run the closed loop for a validated config (tethered_sim.config.load_config)."""
+    wall0 = time.perf_counter()
+    sim = cfg["sim"]
+    dt = float(sim["dt"])
+    n_steps = int(round(float(sim["duration"]) / dt))
+    if n_steps < 1:
+        raise InputError(f"sim.duration = {sim['duration']} s is shorter than one step sim.dt = {dt} s")
+    chunk = int(manifest()["functions"]["chunk_continuous"]["inputs"][2][1] // N_EXO)
+    n_chunks = -(-n_steps // chunk)
+    n_pad = n_chunks * chunk
+    nom, tru = nominal_params(cfg), truth_params(cfg)
+    gains = gains_of(cfg)
+    platform = make_platform(cfg["platform"])
+    trajectory = make_trajectory(cfg["trajectory"])
+
+    t_int = np.arange(n_pad + 1) * dt
+    t_half = (np.arange(n_pad) + 0.5) * dt
+    known = int(cfg["controller"]["platform_derivatives"])
+    E_int, ps, ds = exo_rows(t_int, platform, trajectory, known)
+    E_half, _, _ = exo_rows(t_half, platform, trajectory, known)
+    exact_plat = exo_rows(t_int[: n_steps + 1], platform, trajectory, 3)[0] if known < 3 else E_int
+    plan = np.unique(np.r_[np.arange(0, n_steps + 1, max(1, int(round(PLAN_CHECK_PERIOD / dt)))), n_steps])
+    check_plan(exact_plat[plan, 54:75], exact_plat[plan, 0:33], t_int[plan], nom, cfg["limits"])
+
+    x, c = initial_state(cfg, exact_plat[0], nom, tru)
+    par = _par_vector(cfg, nom, tru, gains)
+    errors, fresh = sensors.perturbations(cfg["sensors"], n_pad, dt, sim["seed"])
+
+    sampled = sim["mode"] == "sampled"
+    name = "chunk_sampled" if sampled else "chunk_continuous"
+    f = FastCall(name)
+    logs = np.zeros((n_pad, N_LOG))
+    codes = np.zeros(n_pad)
+    diags = np.zeros((n_pad, 6))
+    par_cols = np.ascontiguousarray(np.tile(par, (chunk, 1)))
+    f.bind_input(6, par_cols)
+    f.bind_input(7, np.full(chunk, dt))
+    if sampled:
+        n_c = int(round(1.0 / (float(sim["control_rate"]) * dt)))
+        flags = np.zeros((n_pad, N_FLAGS))
+        flags[::n_c, 0] = 1.0
+        flags[:, 1:] = fresh
+        f.bind_input(9, np.full(chunk, n_c * dt))
+    x_in, c_in = f.inp[0], f.inp[1]
+    x_in[:] = x
+    c_in[:] = c
+    x_out, c_out = f.out[0].reshape(chunk, N_X), f.out[1].reshape(chunk, N_C)
+    set_arg, set_res, ev = f._buf.set_arg, f._buf.set_res, f.eval
+    report_every = max(1, n_chunks // 100)
+    stop_code, stop_step = 0, n_steps
+    for j in range(n_chunks):
+        k = j * chunk
+        set_arg(2, memoryview(E_int[k:k + chunk]))
+        set_arg(3, memoryview(E_half[k:k + chunk]))
+        set_arg(4, memoryview(E_int[k + 1:k + chunk + 1]))
+        set_arg(5, memoryview(errors[k:k + chunk]))
+        if sampled:
+            set_arg(8, memoryview(flags[k:k + chunk]))
+        set_res(2, memoryview(logs[k:k + chunk]))
+        set_res(3, memoryview(codes[k:k + chunk]))
+        set_res(4, memoryview(diags[k:k + chunk]))
+        ev()
+        if codes[k:min(k + chunk, n_steps)].any():       # padding steps past the end are ignored
+            i = int(np.flatnonzero(codes[k:k + chunk])[0])
+            stop_code, stop_step = int(codes[k + i]), k + i
+            break
+        x_in[:] = x_out[-1]
+        c_in[:] = c_out[-1]
+        if progress is not None and j % report_every == 0:
+            progress(min(1.0, (k + chunk) / n_steps))
+    if progress is not None:
+        progress(1.0)
+
+    last = min(stop_step, n_steps)
+    if stop_code:                                  # the failing step's own row may hold non-finite values
+        while last > 0 and not np.isfinite(logs[last - 1]).all():
+            last -= 1
+        if np.isfinite(logs[stop_step]).all():
+            last = stop_step + 1
+    log_every = int(sim["log_every"]) or max(1, int(round(0.01 / dt)))
+    rows = np.arange(0, last, log_every)
+    log = assemble_log(t_int[rows], logs[rows], E_int[rows], ps, rows)
+    status = "ok" if not stop_code else _status(stop_code, diags[stop_step], t_int[stop_step])
+    m = compute_metrics(log, settle_time=cfg["metrics"]["settle_time"],
+                        observer_tolerance=cfg["metrics"]["observer_tolerance"])
+    wall = time.perf_counter() - wall0
+    m["wall_time"] = wall
+    params = {"m_R": tru.m_R, "J_R": list(tru.J_R), "r_W": tru.r_W, "J_W": tru.J_W, "g": tru.g,
+              "link_offset": list(cfg["vehicle"]["link_offset"])}
+    return SimResult(log, status, params, m, wall,
+                     stopped_at=None if not stop_code else float(t_int[stop_step]))
+
+
+def assemble_log(t, step_log, exo, ps, rows) -> np.ndarray:
+    """Rows in the documented LOG_COLUMNS order from the step logs and the sampled exogenous inputs."""
+    x = step_log[:, 0:13]
+    cols = {
+        "t": t,
+        "l": step_log[:, 13], "phi": step_log[:, 14], "delta": step_log[:, 15],
+        "l_dot": step_log[:, 16], "phi_dot": step_log[:, 17], "delta_dot": step_log[:, 18],
+        "f_L": step_log[:, 19], "psi": step_log[:, 20],
+        "qw": x[:, 6], "qx": x[:, 7], "qy": x[:, 8], "qz": x[:, 9],
+        "wx": x[:, 10], "wy": x[:, 11], "wz": x[:, 12],
+        "px": x[:, 0], "py": x[:, 1], "pz": x[:, 2],
+        "pcx": exo[:, 33], "pcy": exo[:, 34], "pcz": exo[:, 35],
+        "f_R": step_log[:, 21], "tau_x": step_log[:, 22], "tau_y": step_log[:, 23],
+        "tau_z": step_log[:, 24], "tau_W_bar": step_log[:, 25],
+        "l_d": exo[:, 54], "phi_d": exo[:, 59], "delta_d": exo[:, 64], "f_L_d": exo[:, 69],
+        "psi_d": exo[:, 72],
+        "l_hat": step_log[:, 26], "l_dot_hat": step_log[:, 27], "phi_hat": step_log[:, 28],
+        "phi_dot_hat": step_log[:, 29], "delta_hat": step_log[:, 30], "delta_dot_hat": step_log[:, 31],
+        "f_L_hat": step_log[:, 32], "psi_hat": step_log[:, 33],
+    }
+    qc = R_to_quat(exo[:, 42:51].reshape(-1, 3, 3)) if len(t) else np.zeros((0, 4))
+    cols.update(qcw=qc[:, 0], qcx=qc[:, 1], qcy=qc[:, 2], qcz=qc[:, 3])
+    return np.column_stack([cols[name] for name in LOG_COLUMNS]) if len(t) else np.zeros((0, len(LOG_COLUMNS)))
