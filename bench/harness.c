@@ -1,6 +1,8 @@
 /* Raw-C timing harness: dlopen the generated library and call one function N times.
- * usage: harness LIB FUNC N < inputs   (inputs: all input entries as text, in order)
- * prints the nanoseconds per call (best of 5 repeats) and the first output entry. */
+ * usage: harness LIB FUNC N [REPEATS] < inputs   (inputs: all input entries as text, in order)
+ * line 1: the nanoseconds per call (best of REPEATS, default 5) and the mean of the first output
+ *         entry over all calls (a checksum, and it keeps the calls from being optimised away);
+ * line 2: the nanoseconds per call of every repeat, in order (for medians and spreads). */
 #define _POSIX_C_SOURCE 199309L
 #include <dlfcn.h>
 #include <stdio.h>
@@ -26,7 +28,7 @@ static casadi_int nnz(const casadi_int *sp) {
 }
 
 int main(int argc, char **argv) {
-  if (argc != 4) { fprintf(stderr, "usage: harness LIB FUNC N < inputs\n"); return 2; }
+  if (argc != 4 && argc != 5) { fprintf(stderr, "usage: harness LIB FUNC N [REPEATS] < inputs\n"); return 2; }
   void *lib = dlopen(argv[1], RTLD_NOW);
   if (!lib) { fprintf(stderr, "%s\n", dlerror()); return 2; }
   char name[256];
@@ -38,6 +40,9 @@ int main(int argc, char **argv) {
   snprintf(name, sizeof name, "%s_sparsity_out", argv[2]); sp_t sp_out = (sp_t)dlsym(lib, name);
   if (!f || !work || !n_in || !n_out || !sp_in || !sp_out) { fprintf(stderr, "missing symbols\n"); return 2; }
   long n = atol(argv[3]);
+  int reps = argc == 5 ? atoi(argv[4]) : 5;
+  if (n < 1 || reps < 1 || reps > 1000) { fprintf(stderr, "need N >= 1 and 1 <= REPEATS <= 1000\n"); return 2; }
+  double times[1000];
   casadi_int sz_arg, sz_res, sz_iw, sz_w;
   work(&sz_arg, &sz_res, &sz_iw, &sz_w);
   const double **arg = calloc(sz_arg, sizeof *arg);
@@ -53,12 +58,15 @@ int main(int argc, char **argv) {
   }
   for (casadi_int i = 0; i < n_out(); i++) res[i] = calloc(nnz(sp_out(i)), sizeof(double));
   double best = 1e30, sink = 0;
-  for (int rep = 0; rep < 5; rep++) {
+  for (int rep = 0; rep < reps; rep++) {
     double t0 = now();
     for (long k = 0; k < n; k++) { f(arg, res, iw, w, 0); sink += res[0][0]; }
     double dt = (now() - t0) / n;
+    times[rep] = dt;
     if (dt < best) best = dt;
   }
-  printf("%.3f %.17g\n", best * 1e9, sink / (5.0 * n));
+  printf("%.3f %.17g\n", best * 1e9, sink / ((double)reps * n));
+  for (int rep = 0; rep < reps; rep++) printf("%s%.3f", rep ? " " : "", times[rep] * 1e9);
+  printf("\n");
   return 0;
 }

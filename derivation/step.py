@@ -6,7 +6,8 @@ simulator's Python loop makes one call per chunk of CHUNK steps.
 Layouts (tethered_sim/sim.py mirrors them):
   x   (13) truth state: p_R, v_R (world), quaternion (scalar first), w_R (body)
   c   (32) controller state: f_R, f_R_dot, tau_W_bar, tau_W_bar_dot | z_hat (6) | s_int (5) |
-           u_hold (5: f_R, tau_R, tau_W_bar applied) | meas (12: l, phi, delta, acc, gyro, mag)
+           u_hold (5; continuous: f_R, tau_R, tau_W_bar applied at the last step; sampled: the held
+           u_bar) | meas (12, sampled: held l, phi, delta, acc, gyro, mag)
   exo (75) per time: platform as the controller knows it (33) | p_C, p_C_dot, p_C_ddot (9, world) |
            true R_C (9) | true w_C (3) | y_d (21)
   noise (12): additive sensor errors (bias + noise) of l, phi, delta, acc, gyro, mag
@@ -84,7 +85,10 @@ def build(fn: dict[str, ca.Function]) -> list[ca.Function]:
                         ["x", "c", "exo", "noise", "par"], ["x_dot", "c_dot", "log", "diag", "u"],
                         {"cse": True})
 
-    # ---- sampled update: sensors held, observer and compensator advanced over T_c ---------
+    # ---- sampled update: sensors held, law evaluated, u_bar held (zero-order hold) ----------
+    # At an update the law's output u_bar is held until the next one; the compensator
+    # integrates it exactly between sim steps, the observer is advanced over T_c by RK4
+    # with the measurements of the update held.
     flags = ca.SX.sym("flags", N_FLAGS)  # update controller | sample each of the 12 channels
     T_c = ca.SX.sym("T_c")
     fresh = sensors(u_hold[1:4])
@@ -101,23 +105,30 @@ def build(fn: dict[str, ca.Function]) -> list[ca.Function]:
     k3 = obs(z_hat + T_c / 2 * k2)
     k4 = obs(z_hat + T_c * k3)
     z_next = z_hat + T_c / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    comp_next = ca.vertcat(comp[0] + T_c * comp[1] + T_c**2 / 2 * u_bar_s[0], comp[1] + T_c * u_bar_s[0],
-                           comp[2] + T_c * comp[3] + T_c**2 / 2 * u_bar_s[4], comp[3] + T_c * u_bar_s[4])
-    u_new = ca.vertcat(comp[0], u_bar_s[1:4], comp[2])
     up = flags[0]
-    c_upd = ca.vertcat(up * comp_next + (1 - up) * comp, up * z_next + (1 - up) * z_hat,
-                       s_int + up * T_c * xi_s, up * u_new + (1 - up) * u_hold, meas_s)
+    c_upd = ca.vertcat(comp, up * z_next + (1 - up) * z_hat, s_int + up * T_c * xi_s,
+                       up * u_bar_s + (1 - up) * u_hold, meas_s)
     update = ca.Function("sample_update", [x, c, exo, noise, par, flags, T_c], [c_upd, w8_s, s1h_s, R_hat_s],
                          ["x", "c", "exo", "noise", "par", "flags", "T_c"],
                          ["c_next", "w_8", "s1_x_h", "R_hat"], {"cse": True})
 
-    # Truth-only stage with the inputs held (sampled mode), and the truth outputs for the log.
-    x_dot_h, f_L_h, _, _, _ = fn["truth"](x, u_hold, E["plat_w"], P["truth"])
-    held = ca.Function("held_stage", [x, c, exo, par], [x_dot_h, f_L_h], {"cse": True})
+    # Truth stage at time tau into the step with u_bar held (sampled mode): the compensator
+    # polynomial gives f_R(tau), tau_W_bar(tau); and the truth outputs for the log.
+    tau = ca.SX.sym("tau")
+    comp_tau = _compensator(comp, u_hold, tau)
+    u_tau = ca.vertcat(comp_tau[0], u_hold[1:4], comp_tau[2])
+    x_dot_h, f_L_h, _, _, _ = fn["truth"](x, u_tau, E["plat_w"], P["truth"])
+    held = ca.Function("held_stage", [x, c, exo, par, tau], [x_dot_h, f_L_h], {"cse": True})
     truth_out = ca.Function("truth_out", [x, exo, par], [ca.vertcat(q, q_dot, psi_of(R_R)), ca.cos(q[2])],
                             {"cse": True})
 
     return [stage, update, held, truth_out] + _steps(stage, update, held, truth_out)
+
+
+def _compensator(comp, u_bar, tau):
+    """Double integrators f_R, tau_W_bar driven by the held u_bar[0], u_bar[4], advanced by tau."""
+    return ca.vertcat(comp[0] + tau * comp[1] + tau**2 / 2 * u_bar[0], comp[1] + tau * u_bar[0],
+                      comp[2] + tau * comp[3] + tau**2 / 2 * u_bar[4], comp[3] + tau * u_bar[4])
 
 
 def _normalize(xn):
@@ -126,8 +137,10 @@ def _normalize(xn):
 
 
 def _code(diag_min, stop_on_slack, xn, cn, log):
+    # NaN or inf anywhere makes the sum NaN or inf; |s| < inf is false for both. (Not s - s == 0:
+    # CasADi simplifies s - s to 0.)
     s = ca.sum1(xn) + ca.sum1(cn) + ca.sum1(log) + ca.sum1(diag_min)
-    nonfinite = ca.logic_not(s - s == 0)
+    nonfinite = ca.logic_not(ca.fabs(s) < ca.inf)
     singular = ca.logic_or(ca.logic_or(diag_min[2] < L_MIN, diag_min[3] < COS_DELTA_MIN),
                            ca.logic_or(diag_min[4] < W8_MIN, diag_min[5] < PARALLEL_MIN))
     return (stop_on_slack * (diag_min[0] <= 0) + 2 * (diag_min[1] <= 0) + 4 * singular + 8 * nonfinite)
@@ -159,20 +172,22 @@ def _steps(stage, update, held, truth_out):
     flags = ca.MX.sym("flags", N_FLAGS)
     T_c = ca.MX.sym("T_c")
     cu, w8, s1h, R_hat = update(x, c, ea, noise, par, flags, T_c)
-    h1, f1 = held(x, cu, ea, par)
-    h2, f2 = held(x + dt / 2 * h1, cu, eb, par)
-    h3, f3 = held(x + dt / 2 * h2, cu, eb, par)
-    h4, f4 = held(x + dt * h3, cu, ec, par)
+    h1, f1 = held(x, cu, ea, par, 0)
+    h2, f2 = held(x + dt / 2 * h1, cu, eb, par, dt / 2)
+    h3, f3 = held(x + dt / 2 * h2, cu, eb, par, dt / 2)
+    h4, f4 = held(x + dt * h3, cu, ec, par, dt)
     xs = _normalize(x + dt / 6 * (h1 + 2 * h2 + 2 * h3 + h4))
-    # log at t: the state, the inputs applied from t on and the estimates after the update
+    u_bar_h = cu[15:20]
+    cu_next = ca.vertcat(_compensator(cu[0:4], u_bar_h, dt), cu[4:32])
+    # log at t: the state, the inputs applied from t on, the estimates available at t
     qqp, cos_delta = truth_out(x, ea, par)
-    u_applied = cu[15:20]
-    log_s = ca.vertcat(x, qqp[0:6], f1, qqp[6], u_applied, cu[4:10], w8, ca.atan2(R_hat[3], R_hat[0]))
+    u_applied = ca.vertcat(cu[0], u_bar_h[1:4], cu[2])
+    log_s = ca.vertcat(x, qqp[0:6], f1, qqp[6], u_applied, c[4:10], w8, ca.atan2(R_hat[3], R_hat[0]))
     fl_min = ca.fmin(ca.fmin(f1, f2), ca.fmin(f3, f4))
     dmin_s = ca.vertcat(fl_min, u_applied[0], qqp[0], cos_delta, w8, s1h)
-    code_s = _code(dmin_s, par[42], xs, cu, log_s)
+    code_s = _code(dmin_s, par[42], xs, cu_next, log_s)
     samp = ca.Function("step_sampled", [x, c, ea, eb, ec, noise, par, dt, flags, T_c],
-                       [xs, cu, log_s, code_s, dmin_s], names_in + ["flags", "T_c"], names_out)
+                       [xs, cu_next, log_s, code_s, dmin_s], names_in + ["flags", "T_c"], names_out)
     return [cont, samp, _chunk("chunk_continuous", cont), _chunk("chunk_sampled", samp)]
 
 

@@ -205,7 +205,8 @@ def test_cross_key_rules():
     raises_on("limits.delta_max", "limits.delta_max=1.6", match=r"\(0, pi/2\)")
     raises_on("controller.platform_derivatives", "controller.platform_derivatives=4")
     raises_on("sim.duration", "sim.duration=0.0001", match="at least sim.dt")
-    raises_on("metrics.settle_time", "metrics.settle_time=60", match="less than sim.duration")
+    # a settle time past the end is allowed (short runs): the metrics then report no error figures
+    load_config(sets=["metrics.settle_time=60"])
     raises_on("sim.control_rate", "sim.mode=sampled", "sim.control_rate=300", match="integer")
     # continuous mode ignores control_rate; sampled mode accepts an exact divisor
     load_config(sets=["sim.control_rate=300"])

@@ -73,9 +73,10 @@ def test_observer_never_converges_is_none():
     assert metrics(log, observer_tolerance=1e-12)["observer_convergence_time"] is None
 
 
-def test_metrics_needs_samples_after_settle_time():
-    with pytest.raises(ValueError, match="settle_time"):
-        metrics(synthetic_log(), settle_time=30.0)
+def test_metrics_without_samples_after_settle_time_are_null():
+    m = metrics(synthetic_log(), settle_time=1e9)
+    assert all(e == {"rms": None, "max_abs": None} for e in m["errors"].values())
+    assert m["min_f_L"] is not None
 
 
 def test_metrics_rejects_wrong_shape():

@@ -500,9 +500,6 @@ def _check_rules(cfg: dict) -> None:
                 f"sim.control_rate: {rate!r} Hz must divide 1/sim.dt = {1.0 / dt!r} Hz into an integer "
                 f"number of steps (got {steps!r} steps per control period)"
             )
-    settle = flat["metrics.settle_time"]
-    if settle >= duration:
-        raise ConfigError(f"metrics.settle_time: must be less than sim.duration = {duration!r}, got {settle!r}")
 
 
 def _floats_like(value, default):

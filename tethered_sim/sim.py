@@ -10,7 +10,7 @@ Layouts are those of derivation/step.py.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -42,7 +42,6 @@ class SimResult:
     metrics: dict
     wall_time: float
     stopped_at: float | None = None
-    extra: dict = field(default_factory=dict)
 
 
 def nominal_params(cfg: dict) -> Params:
@@ -61,7 +60,7 @@ def gains_of(cfg: dict) -> Gains:
     return Gains(tuple(c["poles_q"]), tuple(c["poles_fpsi"]), bool(c["integral"]), float(c["integral_pole"]))
 
 
-def exo_rows(t: np.ndarray, platform, trajectory, known_derivatives: int = 3) -> tuple[np.ndarray, object, object]:
+def exo_rows(t: np.ndarray, platform, trajectory, known_derivatives: int = 3):
     """(N, 75) step inputs at times t; the controller's platform copy keeps `known_derivatives`."""
     ps = platform.sample(t)
     ds = trajectory.sample(t, ps)
@@ -88,16 +87,17 @@ def check_plan(yd: np.ndarray, plat: np.ndarray, t: np.ndarray, params: Params, 
         (np.abs(yd[:, 10]) >= limits["delta_max"], f"|delta| >= limits.delta_max = {limits['delta_max']} rad"),
         (yd[:, 15] <= 0, "desired tension f_L <= 0"),
         (u[:, 0] <= 0, "nominal thrust f_R <= 0"),
+        (x_bar[:, 14] <= 0, "the thrust must point downwards (f_R <= 0 with the vehicle upright)"),
         (u[:, 0] > limits["thrust_max"], f"nominal thrust above limits.thrust_max = {limits['thrust_max']} N"),
         (np.abs(u[:, 4]) * params.r_W > limits["winch_torque_max"],
          f"nominal winch torque above limits.winch_torque_max = {limits['winch_torque_max']} N m"),
     ]
-    for bad, what in checks:
-        if bad.any():
-            k = int(np.argmax(bad))
-            detail = (f" (l = {yd[k, 0]:.4g} m, delta = {yd[k, 10]:.4g} rad, f_L = {yd[k, 15]:.4g} N, "
-                      f"f_R = {u[k, 0]:.4g} N, tau_W = {u[k, 4] * params.r_W:.4g} N m)")
-            raise InputError(f"planned trajectory infeasible at t = {t[k]:.3f} s: {what}{detail}")
+    violated = [(int(np.argmax(bad)), what) for bad, what in checks if bad.any()]
+    if violated:
+        k, what = min(violated, key=lambda kv: kv[0])           # the earliest violation
+        detail = (f" (l = {yd[k, 0]:.4g} m, delta = {yd[k, 10]:.4g} rad, f_L = {yd[k, 15]:.4g} N, "
+                  f"f_R = {u[k, 0]:.4g} N, tau_W = {u[k, 4] * params.r_W:.4g} N m)")
+        raise InputError(f"planned trajectory infeasible at t = {t[k]:.3f} s: {what}{detail}")
     return u
 
 
@@ -146,58 +146,91 @@ def _status(code: int, diag: np.ndarray, t: float) -> str:
     return "; ".join(parts) + f" at t = {t:.3f} s"
 
 
-def run_simulation(cfg: dict, case: str = "a", progress=None) -> SimResult:
-    """Run the closed loop for a validated config (tethered_sim.config.load_config)."""
-    wall0 = time.perf_counter()
+@dataclass
+class Prepared:
+    """Everything the loop needs, precomputed: the exogenous inputs on the step grid and midpoints,
+    sensor errors and sample flags, the initial state, the parameter vector."""
+
+    cfg: dict
+    dt: float
+    n_steps: int
+    chunk: int
+    function: str                   # chunk_continuous | chunk_sampled
+    E_int: np.ndarray               # (n_pad + 1, 75) at t_k
+    E_half: np.ndarray              # (n_pad, 75) at t_k + dt/2
+    errors: np.ndarray              # (n_pad, 12)
+    flags: np.ndarray | None        # (n_pad, 13) sampled mode
+    T_c: float
+    par: np.ndarray                 # (43,)
+    x0: np.ndarray                  # (13,)
+    c0: np.ndarray                  # (32,)
+    t: np.ndarray                   # (n_pad + 1,)
+    truth: Params
+    nominal: Params
+
+    @property
+    def n_chunks(self) -> int:
+        return -(-self.n_steps // self.chunk)
+
+
+def prepare(cfg: dict) -> Prepared:
+    """Sample platform and plan, check the plan with the flat map, build the initial state."""
     sim = cfg["sim"]
     dt = float(sim["dt"])
     n_steps = int(round(float(sim["duration"]) / dt))
     if n_steps < 1:
         raise InputError(f"sim.duration = {sim['duration']} s is shorter than one step sim.dt = {dt} s")
     chunk = int(manifest()["functions"]["chunk_continuous"]["inputs"][2][1] // N_EXO)
-    n_chunks = -(-n_steps // chunk)
-    n_pad = n_chunks * chunk
+    n_pad = -(-n_steps // chunk) * chunk
     nom, tru = nominal_params(cfg), truth_params(cfg)
-    gains = gains_of(cfg)
     platform = make_platform(cfg["platform"])
     trajectory = make_trajectory(cfg["trajectory"])
 
     t_int = np.arange(n_pad + 1) * dt
     t_half = (np.arange(n_pad) + 0.5) * dt
     known = int(cfg["controller"]["platform_derivatives"])
-    E_int, ps, ds = exo_rows(t_int, platform, trajectory, known)
-    E_half, _, _ = exo_rows(t_half, platform, trajectory, known)
-    exact_plat = exo_rows(t_int[: n_steps + 1], platform, trajectory, 3)[0] if known < 3 else E_int
+    E_int = exo_rows(t_int, platform, trajectory, known)[0]
+    E_half = exo_rows(t_half, platform, trajectory, known)[0]
+    exact = exo_rows(t_int[: n_steps + 1], platform, trajectory, 3)[0] if known < 3 else E_int
     plan = np.unique(np.r_[np.arange(0, n_steps + 1, max(1, int(round(PLAN_CHECK_PERIOD / dt)))), n_steps])
-    check_plan(exact_plat[plan, 54:75], exact_plat[plan, 0:33], t_int[plan], nom, cfg["limits"])
+    check_plan(exact[plan, 54:75], exact[plan, 0:33], t_int[plan], nom, cfg["limits"])
 
-    x, c = initial_state(cfg, exact_plat[0], nom, tru)
-    par = _par_vector(cfg, nom, tru, gains)
+    x0, c0 = initial_state(cfg, exact[0], nom, tru)
     errors, fresh = sensors.perturbations(cfg["sensors"], n_pad, dt, sim["seed"])
-
-    sampled = sim["mode"] == "sampled"
-    name = "chunk_sampled" if sampled else "chunk_continuous"
-    f = FastCall(name)
-    logs = np.zeros((n_pad, N_LOG))
-    codes = np.zeros(n_pad)
-    diags = np.zeros((n_pad, 6))
-    par_cols = np.ascontiguousarray(np.tile(par, (chunk, 1)))
-    f.bind_input(6, par_cols)
-    f.bind_input(7, np.full(chunk, dt))
-    if sampled:
+    flags, T_c = None, dt
+    if sim["mode"] == "sampled":
         n_c = int(round(1.0 / (float(sim["control_rate"]) * dt)))
         flags = np.zeros((n_pad, N_FLAGS))
         flags[::n_c, 0] = 1.0
         flags[:, 1:] = fresh
-        f.bind_input(9, np.full(chunk, n_c * dt))
+        T_c = n_c * dt
+    return Prepared(cfg, dt, n_steps, chunk, "chunk_sampled" if flags is not None else "chunk_continuous",
+                    E_int, E_half, errors, flags, T_c, _par_vector(cfg, nom, tru, gains_of(cfg)), x0, c0,
+                    t_int, tru, nom)
+
+
+def loop(p: Prepared, progress=None):
+    """The hot loop: one generated call per chunk; returns (step logs, codes, diags, stop code, stop step)."""
+    chunk, n_steps = p.chunk, p.n_steps
+    n_pad = p.n_chunks * chunk
+    f = FastCall(p.function)
+    logs = np.zeros((n_pad, N_LOG))
+    codes = np.zeros(n_pad)
+    diags = np.zeros((n_pad, 6))
+    f.bind_input(6, np.ascontiguousarray(np.tile(p.par, (chunk, 1))))
+    f.bind_input(7, np.full(chunk, p.dt))
+    sampled = p.flags is not None
+    if sampled:
+        f.bind_input(9, np.full(chunk, p.T_c))
     x_in, c_in = f.inp[0], f.inp[1]
-    x_in[:] = x
-    c_in[:] = c
+    x_in[:] = p.x0
+    c_in[:] = p.c0
     x_out, c_out = f.out[0].reshape(chunk, N_X), f.out[1].reshape(chunk, N_C)
     set_arg, set_res, ev = f._buf.set_arg, f._buf.set_res, f.eval
-    report_every = max(1, n_chunks // 100)
+    E_int, E_half, errors, flags = p.E_int, p.E_half, p.errors, p.flags
+    report_every = max(1, p.n_chunks // 100)
     stop_code, stop_step = 0, n_steps
-    for j in range(n_chunks):
+    for j in range(p.n_chunks):
         k = j * chunk
         set_arg(2, memoryview(E_int[k:k + chunk]))
         set_arg(3, memoryview(E_half[k:k + chunk]))
@@ -219,28 +252,35 @@ def run_simulation(cfg: dict, case: str = "a", progress=None) -> SimResult:
             progress(min(1.0, (k + chunk) / n_steps))
     if progress is not None:
         progress(1.0)
+    return logs, codes, diags, stop_code, stop_step
 
-    last = min(stop_step, n_steps)
-    if stop_code:                                  # the failing step's own row may hold non-finite values
-        while last > 0 and not np.isfinite(logs[last - 1]).all():
-            last -= 1
-        if np.isfinite(logs[stop_step]).all():
-            last = stop_step + 1
-    log_every = int(sim["log_every"]) or max(1, int(round(0.01 / dt)))
+
+def run_simulation(cfg: dict, case: str = "a", progress=None) -> SimResult:
+    """Run the closed loop for a validated config (tethered_sim.config.load_config)."""
+    wall0 = time.perf_counter()
+    p = prepare(cfg)
+    t_loop = time.perf_counter()
+    logs, codes, diags, stop_code, stop_step = loop(p, progress)
+    loop_time = time.perf_counter() - t_loop
+    # rows before the failing step are finite (the step flags non-finite values); keep its row if finite
+    last = stop_step + 1 if stop_code and np.isfinite(logs[stop_step]).all() else stop_step
+    log_every = int(cfg["sim"]["log_every"]) or max(1, int(round(0.01 / p.dt)))
     rows = np.arange(0, last, log_every)
-    log = assemble_log(t_int[rows], logs[rows], E_int[rows], ps, rows)
-    status = "ok" if not stop_code else _status(stop_code, diags[stop_step], t_int[stop_step])
+    log = assemble_log(p.t[rows], logs[rows], p.E_int[rows])
+    status = "ok" if not stop_code else _status(stop_code, diags[stop_step], p.t[stop_step])
     m = compute_metrics(log, settle_time=cfg["metrics"]["settle_time"],
                         observer_tolerance=cfg["metrics"]["observer_tolerance"])
     wall = time.perf_counter() - wall0
     m["wall_time"] = wall
+    m["loop_time"] = loop_time
+    tru = p.truth
     params = {"m_R": tru.m_R, "J_R": list(tru.J_R), "r_W": tru.r_W, "J_W": tru.J_W, "g": tru.g,
               "link_offset": list(cfg["vehicle"]["link_offset"])}
     return SimResult(log, status, params, m, wall,
-                     stopped_at=None if not stop_code else float(t_int[stop_step]))
+                     stopped_at=None if not stop_code else float(p.t[stop_step]))
 
 
-def assemble_log(t, step_log, exo, ps, rows) -> np.ndarray:
+def assemble_log(t, step_log, exo) -> np.ndarray:
     """Rows in the documented LOG_COLUMNS order from the step logs and the sampled exogenous inputs."""
     x = step_log[:, 0:13]
     cols = {
