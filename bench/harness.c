@@ -2,7 +2,8 @@
  * usage: harness LIB FUNC N [REPEATS] < inputs   (inputs: all input entries as text, in order)
  * line 1: the nanoseconds per call (best of REPEATS, default 5) and the mean of the first output
  *         entry over all calls (a checksum, and it keeps the calls from being optimised away);
- * line 2: the nanoseconds per call of every repeat, in order (for medians and spreads). */
+ * line 2: the nanoseconds per call of every repeat, in order (for medians and spreads);
+ * line 3: every entry of the first output after the last call (%.17g: exact, for checks). */
 #define _POSIX_C_SOURCE 199309L
 #include <dlfcn.h>
 #include <stdio.h>
@@ -67,6 +68,8 @@ int main(int argc, char **argv) {
   }
   printf("%.3f %.17g\n", best * 1e9, sink / ((double)reps * n));
   for (int rep = 0; rep < reps; rep++) printf("%s%.3f", rep ? " " : "", times[rep] * 1e9);
+  printf("\n");
+  for (casadi_int j = 0; j < nnz(sp_out(0)); j++) printf("%s%.17g", j ? " " : "", res[0][j]);
   printf("\n");
   return 0;
 }

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-from . import decoupling, flatness, observer, step, truth
+from . import baseline, decoupling, flatness, observer, step, truth
 from .codegen import CSE, arithmetic_ops, source_stamp, sx_function, write_c
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -113,12 +113,14 @@ def build_functions() -> dict[str, list[ca.Function]]:
     fn = {name: s.function() for name, s in sp_.items()}
     fn["control"] = control_function(fn["control_parts"])
     fn["observer_rhs"] = observer_function(fn["model"])
+    fn["baseline"] = baseline.baseline_function()
     return {
         "decoupling": [fn["decoupling"], fn["control"]],
         "model": [fn["model"]],
         "flatness": [fn["flatness"]],
         "observer": [fn["attitude"], fn["observer_rhs"]],
         "truth": [fn["truth"], fn["relative"]],
+        "baseline": [fn["baseline"]],
         "step": step.build(fn),
     }
 

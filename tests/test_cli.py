@@ -121,7 +121,6 @@ def test_progress_callback_when_stderr_is_a_terminal(tmp_path, fake_sim, monkeyp
     (("--set", "sim.dt"), "--set 'sim.dt': expected KEY=VALUE"),
     (("--dt", "-0.001"), "sim.dt: must be > 0"),
     (("--set", "vehicle.m_R=-1"), "vehicle.m_R: must be > 0"),
-    (("--case", "b"), "case 'b' (5 % parametric variation) is not available yet"),
     (("--config", "/nonexistent/x.toml"), "config file '/nonexistent/x.toml': cannot read"),
 ])
 def test_bad_input_exits_2_and_writes_nothing(tmp_path, fake_sim, capsys, argv, message):
@@ -181,8 +180,8 @@ def test_config_case_prints_resolved(capsys, tmp_path):
     assert run("config", "--case", "a", "--set", "sim.dt=0.002") == 0
     cfg = tomllib.loads(capsys.readouterr().out)
     assert cfg["sim"]["dt"] == 0.002 and cfg["vehicle"] == default_config()["vehicle"]
-    assert run("config", "--case", "c") == 2
-    assert capsys.readouterr().err.startswith("tethered-sim: error: case 'c'")
+    assert run("config", "--case", "c") == 0
+    assert tomllib.loads(capsys.readouterr().out)["controller"]["platform_derivatives"] == 0
 
 
 def test_module_entry_point():

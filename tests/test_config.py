@@ -36,7 +36,7 @@ def test_defaults_reproduce_paper_sec_v():
     assert d["winch"] == {"r_W": 0.2, "J_W": 0.15}
     assert d["controller"]["poles_q"] == [-1.0, -2.0, -3.0, -4.0]
     assert d["controller"]["poles_fpsi"] == [-1.0, -2.0]
-    assert d["observer"] == {"epsilon": 0.1, "roots": [-3.0, -4.0]}
+    assert d["observer"] == {"epsilon": 0.1, "roots": [-3.0, -4.0], "attitude_filter_gain": 0.0}
     assert d["sim"]["dt"] == 0.001 and d["sim"]["duration"] == 60.0
     assert d["initial"]["estimate_error"] == [0.05, 0.1, 0.05, 0.1, 0.05, 0.1]
     assert set(d["sensors"]) == {"encoder_l", "encoder_phi", "encoder_delta", "accelerometer", "gyroscope", "magnetometer"}
@@ -249,11 +249,12 @@ def test_delegated_section_errors_are_prefixed(monkeypatch):
 def test_case_presets():
     assert set(CASES) == set(config.CASE_DESCRIPTIONS) == set("abcdef")
     assert load_config(case="a") == default_config()
-    assert CASES["b"]["truth"]["m_R_scale"] == 1.05 and CASES["b"]["controller"]["integral"] is True
+    assert CASES["b"]["truth"]["m_R_scale"] == 0.95 and CASES["b"]["controller"]["integral"] is True
     assert CASES["c"]["controller"]["platform_derivatives"] == 0
     assert CASES["d"]["sim"]["mode"] == "sampled" and len(CASES["d"]["sensors"]) == 6
     assert CASES["e"]["vehicle"]["link_offset"] == [0.0, 0.0, -0.05]
-    for case in "bcdef":  # presets must stay valid so enabling a case is only a switch
+    assert CASES["f"]["controller"]["kind"] == "baseline"
+    for case in "bcdef":
         config.validate(_merged(case))
 
 
@@ -264,9 +265,9 @@ def _merged(case):
 
 
 @pytest.mark.parametrize("case", list("bcdef"))
-def test_later_cases_not_available_yet(case):
-    with pytest.raises(ConfigError, match=rf"^case '{case}' \(.+\) is not available yet: "):
-        load_config(case=case)
+def test_every_case_loads(case):
+    cfg = load_config(case=case)
+    assert cfg != default_config()
 
 
 def test_unknown_case():

@@ -223,30 +223,40 @@ CASE_DESCRIPTIONS = {
     "f": "baseline hierarchical controller",
 }
 
+# Case d noise: datasheet-like values of common parts, one standard deviation per sample.
+#   encoders: 14-bit absolute magnetic encoder (AS5048A class): resolution 0.022 deg,
+#     noise ~0.02 deg = 3.5e-4 rad; winch length: that angle times r_W = 0.2 m = 7e-5 m.
+#   accelerometer: MPU-6000 class, 400 ug/sqrt(Hz) = 0.0039 m/s^2/sqrt(Hz) over its 44 Hz
+#     low-pass (equivalent noise bandwidth ~69 Hz): 0.0039 * sqrt(69) = 0.03 m/s^2.
+#     (RotorPy's IMU model uses 0.038 m/s^2/sqrt(Hz): ten times more, vibration included.)
+#   gyroscope: MPU-6000 class, 0.005 deg/s/sqrt(Hz) over the same band: 7e-4 rad/s.
+#   magnetometer: HMC5883L class, 2 mG on a ~0.5 G field: 0.004 per component, 75 Hz.
+# With noise, W_R is fused with the gyroscope (observer.attitude_filter_gain, as the
+# paper's Sec. IV suggests with its ref. [11]).
 _NOISE = {
-    "encoder_l": {"noise_std": 0.001},
-    "encoder_phi": {"noise_std": 0.002},
-    "encoder_delta": {"noise_std": 0.002},
-    "accelerometer": {"noise_std": 0.05},
-    "gyroscope": {"noise_std": 0.005},
-    "magnetometer": {"noise_std": 0.01},
+    "encoder_l": {"noise_std": 7e-5},
+    "encoder_phi": {"noise_std": 3.5e-4},
+    "encoder_delta": {"noise_std": 3.5e-4},
+    "accelerometer": {"noise_std": 0.03},
+    "gyroscope": {"noise_std": 7e-4},
+    "magnetometer": {"noise_std": 0.004, "rate": 75.0},
 }
+_NOISY = {"sim": {"mode": "sampled"}, "sensors": _NOISE, "observer": {"attitude_filter_gain": 1.0}}
 
-# Overrides on top of the defaults.  Cases b..f are completed by a later issue:
-# adding a case to AVAILABLE_CASES is the switch that enables it.
+# Overrides on top of the defaults (tethered-sim config --case X prints the result).
 CASES: dict[str, dict] = {
     "a": {},
+    # 5 %: lighter and stiffer-to-spin truth, larger drum, heavier winch; signs via --set truth.*
     "b": {
-        "truth": {"m_R_scale": 1.05, "J_R_scale": 1.05, "r_W_scale": 0.95, "J_W_scale": 0.95},
+        "truth": {"m_R_scale": 0.95, "J_R_scale": 1.05, "r_W_scale": 1.05, "J_W_scale": 0.95},
         "controller": {"integral": True},
     },
     "c": {"controller": {"platform_derivatives": 0}},
-    "d": {"sim": {"mode": "sampled"}, "sensors": copy.deepcopy(_NOISE)},
+    "d": copy.deepcopy(_NOISY),
     "e": {"vehicle": {"link_offset": [0.0, 0.0, -0.05]}},
-    # f: same noise as d; the switch to the hierarchical controller comes with the case.
-    "f": {"sim": {"mode": "sampled"}, "sensors": copy.deepcopy(_NOISE)},
+    "f": {**copy.deepcopy(_NOISY), "controller": {"kind": "baseline"}},
 }
-AVAILABLE_CASES = frozenset({"a"})
+AVAILABLE_CASES = frozenset(CASES)
 
 
 # --------------------------------------------------------------------------
@@ -439,12 +449,15 @@ _POSITIVE = (
     "observer.epsilon", "sim.duration", "sim.dt", "sim.control_rate", "sensors.*.rate",
     "limits.thrust_max", "limits.winch_torque_max", "metrics.observer_tolerance",
 )
-_NON_NEGATIVE = ("sensors.*.noise_std", "sim.log_every", "sim.seed", "metrics.settle_time")
+_NON_NEGATIVE = ("sensors.*.noise_std", "sim.log_every", "sim.seed", "metrics.settle_time",
+                 "observer.attitude_filter_gain")
 _NEGATIVE_POLES = ("controller.poles_q", "controller.poles_fpsi", "controller.integral_pole", "observer.roots")
 ENUMS = {
     "sim.mode": ("continuous", "sampled"),
     "sim.feedback": ("observer", "state"),
     "sim.on_slack": ("stop", "continue"),
+    "controller.kind": ("decoupling", "baseline"),
+    "controller.baseline_gains": ("high", "low"),
 }
 
 

@@ -240,13 +240,31 @@ def _add_const(c: np.ndarray, a) -> np.ndarray:
 
 
 def _cauchy(a: np.ndarray, b: np.ndarray, op=np.multiply) -> np.ndarray:
-    """Leibniz rule: c_k = sum_j op(a_j, b_{k-j}) for a bilinear ``op``."""
+    """Leibniz rule: c_k = sum_j op(a_j, b_{k-j}) for a bilinear ``op``.
+
+    Accumulated term by term in j order (the order of a sum over the order axis) into the
+    output, through one reused temporary: no (k+1)-fold temporaries per order.
+    """
     first = op(a[0], b[0])
     out = np.empty((a.shape[0],) + first.shape)
     out[0] = first
-    for k in range(1, a.shape[0]):
-        np.sum(op(a[: k + 1], b[k::-1]), axis=0, out=out[k])
+    if a.shape[0] > 1:
+        tmp = np.empty(first.shape)
+        for k in range(1, a.shape[0]):
+            acc = out[k]
+            op(a[0], b[k], out=acc)
+            for j in range(1, k + 1):
+                op(a[j], b[k - j], out=tmp)
+                acc += tmp
     return out
+
+
+def _sum_of_products(x: np.ndarray, y: np.ndarray, scale=None) -> np.ndarray:
+    """sum_i x[i] * y[i] (times ``scale[i]`` if given) over the leading axis, accumulated in i order."""
+    acc = x[0] * y[0] if scale is None else scale[0] * x[0] * y[0]
+    for i in range(1, x.shape[0]):
+        acc += x[i] * y[i] if scale is None else scale[i] * x[i] * y[i]
+    return acc
 
 
 def _div(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -254,7 +272,7 @@ def _div(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     c = np.empty(np.broadcast_shapes(a.shape, b.shape))
     c[0] = a[0] / b[0]
     for k in range(1, c.shape[0]):
-        c[k] = (a[k] - (b[1 : k + 1] * c[k - 1 :: -1]).sum(axis=0)) / b[0]
+        c[k] = (a[k] - _sum_of_products(b[1 : k + 1], c[k - 1 :: -1])) / b[0]
     return c
 
 
@@ -339,11 +357,17 @@ def sincos(u: Jet) -> tuple[Jet, Jet]:
     c = _as_jet(u)._c
     s, co = np.empty_like(c), np.empty_like(c)
     s[0], co[0] = np.sin(c[0]), np.cos(c[0])
+    if c.shape[0] > 2 and not c[2:].any():
+        # u affine in t (e.g. w t + phase): only the j = 1 term of the recurrence is nonzero
+        for k in range(1, c.shape[0]):
+            s[k] = c[1] * co[k - 1] / k
+            co[k] = -(c[1] * s[k - 1]) / k
+        return Jet._wrap(s), Jet._wrap(co)
     j = _orders(u.order, c.ndim)
     for k in range(1, c.shape[0]):
         ju = j[:k] * c[1 : k + 1]
-        s[k] = (ju * co[k - 1 :: -1]).sum(axis=0) / k
-        co[k] = -(ju * s[k - 1 :: -1]).sum(axis=0) / k
+        s[k] = _sum_of_products(ju, co[k - 1 :: -1]) / k
+        co[k] = -_sum_of_products(ju, s[k - 1 :: -1]) / k
     return Jet._wrap(s), Jet._wrap(co)
 
 
@@ -382,7 +406,7 @@ def sqrt(u: Jet) -> Jet:
     w = np.empty_like(c)
     w[0] = np.sqrt(c[0])
     for k in range(1, c.shape[0]):
-        acc = (w[1:k] * w[k - 1 : 0 : -1]).sum(axis=0) if k > 1 else 0.0
+        acc = _sum_of_products(w[1:k], w[k - 1 : 0 : -1]) if k > 1 else 0.0
         w[k] = (c[k] - acc) / (2.0 * w[0])
     return Jet._wrap(w)
 
@@ -443,17 +467,26 @@ SMOOTHSTEP_COEFFS = np.array([0, 0, 0, 0, 0, 126, -420, 540, -315, 70], dtype=fl
 def smoothstep(tau: Jet) -> Jet:
     """C^4 blend from 0 (tau <= 0) to 1 (tau >= 1); derivatives 1..4 vanish at both ends."""
     tau = _as_jet(tau)
-    x0 = tau._c[0]
-    xc = np.clip(x0, 0.0, 1.0)
+    c = tau._c.reshape(tau._c.shape[0], -1)
+    x0 = c[0]
     inside = (x0 >= 0.0) & (x0 <= 1.0)
-    P = np.polynomial.polynomial
-    g = np.empty((tau.order + 1,) + x0.shape)
-    coef = SMOOTHSTEP_COEFFS
-    g[0] = P.polyval(xc, coef)
-    for k in range(1, tau.order + 1):
-        coef = P.polyder(coef)
-        g[k] = np.where(inside, P.polyval(xc, coef), 0.0)
-    return compose(tau, g)
+    # Outside [0, 1] the blend is the constant 0 or 1 (all derivatives 0): only samples inside,
+    # and non-finite ones (to propagate NaN/inf as the full composition does), are composed.
+    use = inside | ~np.isfinite(c).all(axis=0)
+    out = np.zeros(c.shape)
+    out[0] = np.where(x0 > 1.0, 1.0, 0.0)
+    if use.any():
+        xs, ins = x0[use], inside[use]
+        xc = np.clip(xs, 0.0, 1.0)
+        P = np.polynomial.polynomial
+        g = np.empty((tau.order + 1,) + xs.shape)
+        coef = SMOOTHSTEP_COEFFS
+        g[0] = P.polyval(xc, coef)
+        for k in range(1, tau.order + 1):
+            coef = P.polyder(coef)
+            g[k] = np.where(ins, P.polyval(xc, coef), 0.0)
+        out[:, use] = compose(Jet._wrap(c[:, use]), g)._c
+    return Jet._wrap(out.reshape(tau._c.shape))
 
 
 # ---- vectors and matrices ---------------------------------------------------------------
@@ -480,12 +513,32 @@ def stack(items: Sequence, axis: int = -1, like: Jet | None = None) -> Jet:
     vdim = len(common) - 1
     if not -(vdim + 1) <= axis <= vdim:
         raise ValueError(f"axis {axis} out of range for stacking value shape {common[1:]}")
-    return Jet._wrap(np.stack(parts, axis=axis + 2 if axis >= 0 else axis))
+    ax = axis + 2 if axis >= 0 else axis + len(full) + 1
+    out = np.empty(full[:ax] + (len(parts),) + full[ax:])
+    dest = np.moveaxis(out, ax, 0)   # assigning part by part copies along the long sample axis
+    for i, part in enumerate(parts):
+        dest[i] = part
+    return Jet._wrap(out)
 
 
 def matrix(rows: Sequence[Sequence]) -> Jet:
     """Matrix jet (N, r, c) from nested rows of scalar jets and numbers."""
     like = next(x for row in rows for x in row if isinstance(x, Jet))
+    if all(not isinstance(x, Jet) or x.shape == () for row in rows for x in row) and \
+            len({len(row) for row in rows}) == 1:
+        # scalar entries: written straight into the matrix (same values as stacking rows)
+        jets = [x for row in rows for x in row if isinstance(x, Jet)]
+        order = min(j.order for j in jets)
+        n = np.broadcast_shapes(*[(j.n,) for j in jets])[0]
+        out = np.empty((order + 1, n, len(rows), len(rows[0])))
+        for r, row in enumerate(rows):
+            for c, x in enumerate(row):
+                if isinstance(x, Jet):
+                    out[:, :, r, c] = x._c[: order + 1]
+                else:
+                    out[:, :, r, c] = 0.0
+                    out[0, :, r, c] = x
+        return Jet._wrap(out)
     return stack([stack(row, axis=-1, like=like) for row in rows], axis=-2)
 
 
@@ -510,9 +563,22 @@ def transpose(a: Jet) -> Jet:
     return a.T
 
 
-def _mv(A: np.ndarray, x: np.ndarray) -> np.ndarray:
-    """Batched matrix-vector product (einsum beats matmul for tiny matrices)."""
-    return np.einsum("...ij,...j->...i", A, x)
+def _mv(A: np.ndarray, x: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
+    """Batched matrix-vector product; 3x3 written out column by column (faster than einsum)."""
+    if A.shape[-2:] == (3, 3) and x.shape[-1] == 3:
+        # one component at a time, so every ufunc loop runs over the samples, not over 3 entries
+        if out is None:
+            out = np.empty(np.broadcast_shapes(A.shape[:-1], x.shape))
+        tmp = np.empty(out.shape[:-1])
+        for i in range(3):
+            o = out[..., i]
+            np.multiply(A[..., i, 0], x[..., 0], out=o)
+            np.multiply(A[..., i, 1], x[..., 1], out=tmp)
+            o += tmp
+            np.multiply(A[..., i, 2], x[..., 2], out=tmp)
+            o += tmp
+        return out
+    return np.einsum("...ij,...j->...i", A, x, out=out)
 
 
 def matmul(a, b) -> Jet:

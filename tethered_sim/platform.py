@@ -28,6 +28,7 @@ __all__ = ["PlatformSample", "PlatformJets", "Platform", "PlatformConfigError",
            "PLATFORM_DEFAULTS", "PLATFORM_DOCS", "PLATFORM_KINDS", "make_platform"]
 
 ORDER = 4  # derivatives of p_C carried (omega_C gets ORDER - 1)
+SAMPLE_BLOCK = 8192  # samples per block in Platform.sample (performance only)
 TWO_PI = 2.0 * math.pi
 
 # kind -> (table description, {key: (default, "unit, meaning")}); one source for
@@ -138,14 +139,22 @@ class Platform:
     def sample(self, t) -> PlatformSample:
         """Platform state and derivatives at times t, shape (N,) [s]."""
         t = np.array(t, dtype=float, ndmin=1)  # own copy: the sample is immutable
-        j = self.jets(t, ORDER)
-        v = j.R.T @ j.p.diff()  # order 3: v_C = R_C^T p_dot and three derivatives
-        pd = j.p.derivs
-        out = PlatformSample(
-            t=t, p=pd[0], p_dot=pd[1], p_ddot=pd[2], R=j.R.value,
-            v=np.moveaxis(v.derivs, 0, 1), w=np.moveaxis(j.omega.derivs, 0, 1),
-            yaw=j.yaw.derivs[:3].T.copy(),
-        )
+        n = len(t)
+        out = PlatformSample(t=t, p=np.empty((n, 3)), p_dot=np.empty((n, 3)), p_ddot=np.empty((n, 3)),
+                             R=np.empty((n, 3, 3)), v=np.empty((n, 4, 3)), w=np.empty((n, 4, 3)),
+                             yaw=np.empty((n, 3)))
+        # Every quantity is per sample, so the jets are evaluated block by block: the same
+        # numbers, with the working set of a block kept in cache.
+        for lo in range(0, max(n, 1), SAMPLE_BLOCK):
+            b = slice(lo, lo + SAMPLE_BLOCK)
+            j = self.jets(t[b], ORDER)
+            v = j.R.T @ j.p.diff()  # order 3: v_C = R_C^T p_dot and three derivatives
+            pd = j.p.derivs
+            out.p[b], out.p_dot[b], out.p_ddot[b] = pd[0], pd[1], pd[2]
+            out.R[b] = j.R._c[0]
+            out.v[b] = np.moveaxis(v.derivs, 0, 1)
+            out.w[b] = np.moveaxis(j.omega.derivs, 0, 1)
+            out.yaw[b] = j.yaw.derivs[:3].T
         for name in ("p", "R", "v", "w", "yaw"):
             a = getattr(out, name)
             if not np.all(np.isfinite(a)):

@@ -25,7 +25,7 @@ from .results import LOG_COLUMNS, metrics as compute_metrics
 from .rotations import R_to_quat
 from .trajectory import make_trajectory
 
-N_X, N_C, N_EXO, N_NOISE, N_PAR, N_LOG, N_FLAGS = 13, 32, 75, 12, 43, 34, 13
+N_X, N_C, N_EXO, N_NOISE, N_PAR, N_LOG, N_FLAGS = 13, 36, 75, 12, 45, 34, 13
 CODE_SLACK, CODE_THRUST, CODE_SINGULAR, CODE_NONFINITE = 1, 2, 4, 8
 PLAN_CHECK_PERIOD = 0.01     # s: the desired trajectory is checked with the flat map at 100 Hz
 
@@ -60,19 +60,24 @@ def gains_of(cfg: dict) -> Gains:
     return Gains(tuple(c["poles_q"]), tuple(c["poles_fpsi"]), bool(c["integral"]), float(c["integral_pole"]))
 
 
-def exo_rows(t: np.ndarray, platform, trajectory, known_derivatives: int = 3):
-    """(N, 75) step inputs at times t; the controller's platform copy keeps `known_derivatives`."""
+def exo_rows(t: np.ndarray, platform, trajectory):
+    """(N, 75) step inputs at times t (platform, its world motion, true R_C and w_C, y_d)."""
     ps = platform.sample(t)
     ds = trajectory.sample(t, ps)
     plat = layout.platform_rows(ps)
-    if known_derivatives < 3:
-        for k in range(known_derivatives + 1, 4):       # zero v_C^(k), w_C^(k) (case c)
-            plat[:, 9 + 3 * k: 12 + 3 * k] = 0.0
-            plat[:, 21 + 3 * k: 24 + 3 * k] = 0.0
     n = len(t)
     rows = np.hstack([plat, ps.p, ps.p_dot, ps.p_ddot, ps.R.reshape(n, 9), ps.w[:, 0, :],
                       layout.yd_rows(ds)])
     return np.ascontiguousarray(rows), ps, ds
+
+
+def truncate_platform(rows: np.ndarray, known: int) -> np.ndarray:
+    """A copy of exo rows whose controller platform keeps only v_C^(k), w_C^(k) for k <= known (case c)."""
+    out = rows.copy()
+    for k in range(known + 1, 4):
+        out[:, 9 + 3 * k: 12 + 3 * k] = 0.0
+        out[:, 21 + 3 * k: 24 + 3 * k] = 0.0
+    return out
 
 
 def check_plan(yd: np.ndarray, plat: np.ndarray, t: np.ndarray, params: Params, limits: dict) -> np.ndarray:
@@ -101,12 +106,21 @@ def check_plan(yd: np.ndarray, plat: np.ndarray, t: np.ndarray, params: Params, 
     return u
 
 
-def _par_vector(cfg, nom: Params, tru: Params, gains: Gains) -> np.ndarray:
+def _gain_vector(cfg) -> np.ndarray:
+    """(21,) gains of the configured controller: the law's from poles, or a baseline preset."""
+    if cfg["controller"]["kind"] == "baseline":
+        from .baseline import HIGH_GAINS, LOW_GAINS
+        return (HIGH_GAINS if cfg["controller"]["baseline_gains"] == "high" else LOW_GAINS).vector()
+    return gains_of(cfg).vector()
+
+
+def _par_vector(cfg, nom: Params, tru: Params) -> np.ndarray:
     obs = cfg["observer"]
-    par = np.concatenate([nom.vector(), tru.vector(), cfg["vehicle"]["link_offset"], gains.vector(),
+    par = np.concatenate([nom.vector(), tru.vector(), cfg["vehicle"]["link_offset"], _gain_vector(cfg),
                           hgo_gains(obs["roots"], obs["epsilon"]), cfg["environment"]["h_W"],
                           [1.0 if cfg["sim"]["feedback"] == "observer" else 0.0,
-                           1.0 if cfg["sim"]["on_slack"] == "stop" else 0.0]])
+                           1.0 if cfg["sim"]["on_slack"] == "stop" else 0.0,
+                           nom.r_W / tru.r_W, obs["attitude_filter_gain"]]])
     assert par.size == N_PAR
     return par
 
@@ -129,6 +143,7 @@ def initial_state(cfg, exo0: np.ndarray, nom: Params, tru: Params):
     c[0:4] = x_bar[18:22]
     c[4:10] = z_hat
     c[15:20] = u
+    c[32:36] = x[6:10]                               # attitude filter starts at the true attitude
     return x, c
 
 
@@ -187,11 +202,13 @@ def prepare(cfg: dict) -> Prepared:
     trajectory = make_trajectory(cfg["trajectory"])
 
     t_int = np.arange(n_pad + 1) * dt
-    t_half = (np.arange(n_pad) + 0.5) * dt
     known = int(cfg["controller"]["platform_derivatives"])
-    E_int = exo_rows(t_int, platform, trajectory, known)[0]
-    E_half = exo_rows(t_half, platform, trajectory, known)[0]
-    exact = exo_rows(t_int[: n_steps + 1], platform, trajectory, 3)[0] if known < 3 else E_int
+    # one evaluation on the grid of steps and midpoints (RK4 stage times), split afterwards
+    E_all = exo_rows(np.arange(2 * n_pad + 1) * (dt / 2), platform, trajectory)[0]
+    exact = np.ascontiguousarray(E_all[0::2])
+    E_int, E_half = exact, np.ascontiguousarray(E_all[1::2])
+    if known < 3:                                    # the controller's copy lacks higher derivatives
+        E_int, E_half = truncate_platform(exact, known), truncate_platform(E_half, known)
     plan = np.unique(np.r_[np.arange(0, n_steps + 1, max(1, int(round(PLAN_CHECK_PERIOD / dt)))), n_steps])
     check_plan(exact[plan, 54:75], exact[plan, 0:33], t_int[plan], nom, cfg["limits"])
 
@@ -204,8 +221,10 @@ def prepare(cfg: dict) -> Prepared:
         flags[::n_c, 0] = 1.0
         flags[:, 1:] = fresh
         T_c = n_c * dt
-    return Prepared(cfg, dt, n_steps, chunk, "chunk_sampled" if flags is not None else "chunk_continuous",
-                    E_int, E_half, errors, flags, T_c, _par_vector(cfg, nom, tru, gains_of(cfg)), x0, c0,
+    function = ("chunk_sampled" if flags is not None else "chunk_continuous") + (
+        "_baseline" if cfg["controller"]["kind"] == "baseline" else "")
+    return Prepared(cfg, dt, n_steps, chunk, function,
+                    E_int, E_half, errors, flags, T_c, _par_vector(cfg, nom, tru), x0, c0,
                     t_int, tru, nom)
 
 

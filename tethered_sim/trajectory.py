@@ -53,6 +53,7 @@ TRAJECTORY_DOCS: dict = {
 MAX_DELTA = math.radians(80.0)  # [rad] bound on |delta|, far from the singularity at pi/2
 STAGE = 0.6  # fraction of a take-off/landing window used by each of the climb and spread blends
 ORDER = 4    # derivatives of q carried
+SAMPLE_BLOCK = 8192  # samples per block in Trajectory.sample (performance only)
 
 
 class TrajectoryConfigError(ValueError):
@@ -123,18 +124,24 @@ class Trajectory:
         t = np.array(t, dtype=float, ndmin=1)
         if platform_sample.t.shape != t.shape or not np.array_equal(platform_sample.t, t):
             raise ValueError("platform_sample was taken at different times than t")
-        tj = Jet.time(t, ORDER)
-        r = self.position(tj)
-        rx, ry, rz = r[0], r[1], r[2]
-        if not np.all(rz.value > 0.0):  # holds by construction: z >= l_min > 0
-            raise RuntimeError("desired r_z <= 0: phi = atan2(r_z, r_x) would be irregular")
-        l = J.norm(r)
-        phi = J.atan2(rz, rx)
-        delta = J.atan2(-ry, J.sqrt(rx * rx + rz * rz))
-        q = np.stack([l.derivs, phi.derivs, delta.derivs]).transpose(2, 0, 1)
-        f_L = self.tension(Jet.time(t, 2)).derivs.T
+        n = len(t)
+        q, f_L, r_all = np.empty((n, 3, ORDER + 1)), np.empty((n, 3)), np.empty((n, 3))
+        # per-sample quantities, evaluated block by block (same numbers, working set in cache)
+        for lo in range(0, max(n, 1), SAMPLE_BLOCK):
+            b = slice(lo, lo + SAMPLE_BLOCK)
+            tj = Jet.time(t[b], ORDER)
+            r = self.position(tj)
+            rx, ry, rz = r[0], r[1], r[2]
+            if not np.all(rz._c[0] > 0.0):  # holds by construction: z >= l_min > 0
+                raise RuntimeError("desired r_z <= 0: phi = atan2(r_z, r_x) would be irregular")
+            l = J.norm(r)
+            phi = J.atan2(rz, rx)
+            delta = J.atan2(-ry, J.sqrt(rx * rx + rz * rz))
+            q[b, 0], q[b, 1], q[b, 2] = l.derivs.T, phi.derivs.T, delta.derivs.T
+            f_L[b] = self.tension(Jet.time(t[b], 2)).derivs.T
+            r_all[b] = r._c[0]
         psi = platform_sample.yaw + np.array([self.params["yaw_offset"], 0.0, 0.0])
-        return DesiredSample(t=t, q=q, f_L=np.ascontiguousarray(f_L), psi=psi, r=r.value)
+        return DesiredSample(t=t, q=q, f_L=f_L, psi=psi, r=r_all)
 
     def __repr__(self) -> str:
         return f"Trajectory({self.params!r})"

@@ -1,0 +1,583 @@
+"""`make bench`: the project's performance figures, all measured in one run.
+
+Prints one table (median and min-max spread over repeats, ratios of medians
+from this run, checks and targets as PASS/FAIL) and writes the same figures to
+bench.json in the current directory, with stable keys so versions can be
+compared. Performance claims of the project live here, not in the tests.
+
+Sections:
+  1. the control law per evaluation: SymPy lambdify, CasADi SX virtual machine,
+     compiled library through an ordinary CasADi call, the buffer fast path,
+     raw C (bench/harness.c); with a numerical agreement check;
+  2. arithmetic operation counts of the generated functions (manifest);
+  3. the paper's task (default config, 60 s at 1 kHz): end to end, the Python
+     loop alone, and the same sequence of fused chunk calls in raw C
+     (bench/loop.c), with a final-state agreement check;
+  4. `make generate` and `make build` wall times;
+  5. targets.
+Needs only the dev install (numpy, sympy, casadi) and gcc.
+"""
+from __future__ import annotations
+
+import datetime
+import gc
+import json
+import os
+import platform as host
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+BENCH = ROOT / "bench"
+sys.path.insert(0, str(ROOT))            # derivation/ is not an installed package
+
+import casadi as ca                      # noqa: E402
+import numpy as np                       # noqa: E402
+import sympy as sp                       # noqa: E402
+
+from tethered_sim import _lib, sim       # noqa: E402
+from tethered_sim.config import load_config   # noqa: E402
+
+SCHEMA = 1
+ROUNDS = 7                 # repeats: every method is timed once per round, round-robin
+MIN_BATCH_S = 0.15         # each repeat of a per-call timing runs at least this long
+HARNESS_CALLS = 1_000_000  # raw-C control law: calls per repeat
+MAKE_REPEATS = 3           # make generate / make build
+CONTROL_STEP = 20000       # the input point of the control law: step k of the default task
+AGREE_TOL = 1e-9           # (a)-(e) agreement on (u_bar, xi), relative to its largest entry
+LOOP_TOL = 1e-12           # Python loop vs raw-C loop final state, relative
+
+
+def log(msg: str) -> None:
+    """Progress on stderr (stdout carries only the table)."""
+    print(f"[bench] {msg}", file=sys.stderr, flush=True)
+
+
+# ---------------------------------------------------------------- statistics and timing
+
+def summary(samples: list[float], scale: float = 1.0) -> dict:
+    """Median and min-max of repeated measurements (scaled, e.g. s -> µs)."""
+    xs = [s * scale for s in samples]
+    return {"median": statistics.median(xs), "min": min(xs), "max": max(xs), "n": len(xs)}
+
+
+def batch_timer(fn, min_batch: float = MIN_BATCH_S):
+    """A timer for a cheap call: returns a function that runs fn() a calibrated number of times
+    (so that one batch lasts at least `min_batch`: timer resolution and loop overhead become
+    negligible) with the garbage collector off, and returns the seconds per call."""
+    fn()                                                    # warm-up (first-call costs)
+    number = 1
+    while True:
+        t0 = time.perf_counter()
+        for _ in range(number):
+            fn()
+        if time.perf_counter() - t0 >= min_batch:
+            break
+        number *= 2
+
+    def timed() -> float:
+        gc_was = gc.isenabled()
+        gc.disable()
+        try:
+            t0 = time.perf_counter()
+            for _ in range(number):
+                fn()
+            return (time.perf_counter() - t0) / number
+        finally:
+            if gc_was:
+                gc.enable()
+
+    return timed
+
+
+def wall_timer(fn):
+    """A timer for a long call (a whole task): the seconds of one fn()."""
+    def timed() -> float:
+        t0 = time.perf_counter()
+        fn()
+        return time.perf_counter() - t0
+    return timed
+
+
+def interleaved(timers: dict, rounds: int = ROUNDS) -> dict:
+    """Run every timer once per round, round-robin, for `rounds` rounds: {name: [seconds]}.
+
+    On a small shared machine other processes come and go; interleaving spreads their effect
+    over all methods alike, so ratios of medians measured in the same run stay meaningful."""
+    out = {name: [] for name in timers}
+    for _ in range(rounds):
+        for name, timed in timers.items():
+            out[name].append(timed())
+    return out
+
+
+def rel_diff(a, b) -> float:
+    """max|a - b| / max|b|: relative to the output's scale (entries near zero don't blow it up)."""
+    a, b = np.ravel(np.asarray(a, dtype=float)), np.ravel(np.asarray(b, dtype=float))
+    return float(np.max(np.abs(a - b)) / max(np.max(np.abs(b)), 1e-300))
+
+
+def compile_c(src: Path, out: Path) -> Path:
+    """gcc -O2 a bench driver (harness.c, loop.c) into `out`."""
+    subprocess.run(["gcc", "-O2", "-o", str(out), str(src), "-ldl"], check=True)
+    return out
+
+
+# ---------------------------------------------------------------- machine
+
+def load_average() -> float:
+    """1-minute load average: other work on this (small) machine shows up in every timing."""
+    return os.getloadavg()[0]
+
+
+def machine() -> dict:
+    """nproc, CPU model, date, versions and load: what the figures were measured on."""
+    cpu = "unknown"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return {"nproc": os.cpu_count(), "cpu": cpu,
+            "date": datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
+            "load_average_start": load_average(),
+            "python": host.python_version(), "numpy": np.__version__, "sympy": sp.__version__,
+            "casadi": ca.__version__, "gcc": subprocess.run(["gcc", "-dumpfullversion"], capture_output=True,
+                                                             text=True).stdout.strip()}
+
+
+# ---------------------------------------------------------------- 1. the control law
+
+def control_point(p: sim.Prepared) -> list[np.ndarray]:
+    """A regular input point of `control`: the default task's plan at step CONTROL_STEP."""
+    k = CONTROL_STEP
+    platform, yd = p.E_int[k, 0:33].copy(), p.E_int[k, 54:75].copy()
+    params = p.nominal.vector()
+    x_bar = np.asarray(_lib.function("flatness")(yd, platform, params)[0]).ravel()
+    return [x_bar, platform, yd, np.zeros(5), p.par[15:36].copy(), params]
+
+
+def _sorted_free(expr) -> list:
+    return sorted(expr.free_symbols, key=lambda s: s.name)
+
+
+def _needed_assignments(spec, outs) -> list:
+    """The program's assignments that the outputs depend on, in program order (the program also
+    holds intermediates of other outputs of the derivation, which the control law never needs)."""
+    defs = dict(spec.program.assignments)
+    needed, stack = set(), [s for e in outs for s in e.free_symbols]
+    while stack:
+        s = stack.pop()
+        if s in defs and s not in needed:
+            needed.add(s)
+            stack.extend(defs[s].free_symbols)
+    return [(sym, e) for sym, e in spec.program.assignments if sym in needed]
+
+
+def lambdify_per_assignment(spec):
+    """SymPy's own numerical evaluation of b_bar, E_bar, v, xi: one `lambdify(numpy, cse=True)` per
+    program assignment, run in order, then u_bar = numpy.linalg.solve(E_bar, v - b_bar).
+
+    Inlining the program into single expressions is far too slow to be part of a bench (and the
+    inlined expressions are orders of magnitude larger), so this is the program form.
+    Returns (evaluate(flat inputs) -> (u_bar, xi), number of assignments)."""
+    leaves = [s for _, syms in spec.inputs for s in syms]
+    outs = [e for _, exprs in spec.outputs for e in exprs]
+    slot = {s: i for i, s in enumerate(leaves)}             # environment as a list, not a dict
+    steps = []
+    for sym, expr in _needed_assignments(spec, outs):
+        args = _sorted_free(expr)
+        steps.append((sp.lambdify(args, expr, "numpy", cse=True), [slot[a] for a in args]))
+        slot[sym] = len(slot)
+    finals = []
+    for expr in outs:
+        args = _sorted_free(expr)
+        finals.append((sp.lambdify(args, expr, "numpy", cse=True), [slot[a] for a in args]))
+
+    def evaluate(flat):
+        env = list(flat)
+        for fn, idx in steps:
+            env.append(fn(*[env[i] for i in idx]))
+        return _solve_parts([fn(*[env[i] for i in idx]) for fn, idx in finals])
+
+    return evaluate, len(steps)
+
+
+def lambdify_program(spec):
+    """One `lambdify(numpy)` function whose body is the whole program: the program's assignments
+    are handed to lambdify as its CSE, so there is one Python call per evaluation (no per-assignment
+    call overhead: the stronger SymPy baseline). Returns evaluate(flat inputs) -> (u_bar, xi)."""
+    leaves = [s for _, syms in spec.inputs for s in syms]
+    outs = [e for _, exprs in spec.outputs for e in exprs]
+    assignments = _needed_assignments(spec, outs)
+    fn = sp.lambdify(leaves, outs, "numpy", cse=lambda exprs: (assignments, list(exprs)))
+    return lambda flat: _solve_parts(fn(*flat))
+
+
+def _solve_parts(vals):
+    """(b_bar[5], E_bar[25] row-major, v[5], xi[5]) -> (u_bar = solve(E_bar, v - b_bar), xi)."""
+    vals = np.asarray(vals, dtype=float)
+    b, E, v, xi = vals[0:5], vals[5:30].reshape(5, 5), vals[30:35], vals[35:40]
+    return np.linalg.solve(E, v - b), xi
+
+
+def harness_timer(harness: Path, lib: Path, args: list[np.ndarray], last: dict):
+    """Raw C: a timer running bench/harness.c once (HARNESS_CALLS calls); it returns the seconds
+    per call and leaves the u_bar of the last call in last["u_bar"] (for the check)."""
+    text = " ".join(format(v, ".17g") for a in args for v in np.ravel(a))
+
+    def timed() -> float:
+        out = subprocess.run([str(harness), str(lib), "control", str(HARNESS_CALLS), "1"],
+                             input=text, capture_output=True, text=True, check=True).stdout.split("\n")
+        last["u_bar"] = np.array([float(v) for v in out[2].split()])
+        return float(out[1]) * 1e-9
+
+    return timed
+
+
+def bench_control(p: sim.Prepared, harness: Path, lib: Path) -> dict:
+    """Section 1: µs per evaluation of the control law on one input point, five ways, and the check."""
+    from derivation.generate import build_functions, specs
+    args = control_point(p)
+    flat = np.concatenate(args)
+    spec = specs()["control_parts"]
+    log("control law: set-up (lambdify, SX function)")
+    per_asg, n_asg = lambdify_per_assignment(spec)
+    prog = lambdify_program(spec)
+    sx = next(f for f in build_functions()["decoupling"] if f.name() == "control")
+    ext = _lib.function("control")
+    dms = [ca.DM(a) for a in args]
+    fast = _lib.FastCall("control")
+    for i, a in enumerate(args):
+        fast.inp[i][:] = a
+
+    raw_c = {}
+    timers = {
+        "sympy_lambdify_per_assignment": batch_timer(lambda: per_asg(flat)),
+        "sympy_lambdify_program": batch_timer(lambda: prog(flat)),
+        "casadi_sx_vm": batch_timer(lambda: sx(*args)),
+        "casadi_sx_vm_dm_args": batch_timer(lambda: sx(*dms)),
+        "compiled_casadi_call": batch_timer(lambda: ext(*args)),
+        "compiled_casadi_call_dm_args": batch_timer(lambda: ext(*dms)),
+        "compiled_fast_path": batch_timer(fast.eval),
+        "compiled_raw_c": harness_timer(harness, lib, args, raw_c),
+    }
+    log(f"control law: {len(timers)} methods x {ROUNDS} rounds")
+    t = interleaved(timers)
+    u_raw = raw_c["u_bar"]
+
+    results = {
+        "sympy_lambdify_per_assignment": per_asg(flat),
+        "sympy_lambdify_program": prog(flat),
+        "casadi_sx_vm": [np.asarray(r).ravel() for r in sx(*args)],
+        "compiled_casadi_call": [np.asarray(r).ravel() for r in ext(*args)],
+    }
+    fast.eval()
+    ref = np.r_[fast.out[0], fast.out[1]]
+    # (u_bar, xi) together: at this point xi (the tracking errors) is at rounding level, ~1e-16,
+    # because x_bar is the plan's own flat state, so xi alone has no scale to be relative to.
+    worst = {k: rel_diff(np.r_[u, xi], ref) for k, (u, xi) in results.items()}
+    worst["compiled_raw_c"] = rel_diff(u_raw, fast.out[0])
+    us = {k: summary(v, 1e6) for k, v in t.items()}
+    raw = us["compiled_raw_c"]["median"]
+    return {
+        "n_assignments": n_asg,
+        "us": us,
+        "ratio_to_raw_c": {k: v["median"] / raw for k, v in us.items()},
+        "agreement": {"max_rel_diff": worst, "tol": AGREE_TOL,
+                      "pass": all(v <= AGREE_TOL for v in worst.values())},
+    }
+
+
+# ---------------------------------------------------------------- 2. operation counts
+
+def op_counts() -> dict:
+    """Arithmetic instructions of every generated function (None: composed of calls)."""
+    return {name: info["arithmetic_ops"] for name, info in sorted(_lib.manifest()["functions"].items())}
+
+
+# ---------------------------------------------------------------- 3. the paper's task
+
+def python_final_state(p: sim.Prepared):
+    """Run sim.loop(p) once and return its final x, c (last column of the last call), stop code, step.
+
+    loop() does not return its FastCall; a subclass that only records the instance (no per-call
+    cost) is put in its place for this one run."""
+    made = []
+
+    class Recording(_lib.FastCall):
+        def __init__(self, name):
+            super().__init__(name)
+            made.append(self)
+
+    original, sim.FastCall = sim.FastCall, Recording
+    try:
+        *_, code, step = sim.loop(p)
+    finally:
+        sim.FastCall = original
+    if len(made) != 1:
+        raise RuntimeError("sim.loop no longer makes exactly one FastCall: update python_final_state")
+    f = made[0]
+    return f.out[0][-sim.N_X:].copy(), f.out[1][-sim.N_C:].copy(), code, step
+
+
+def write_loop_data(p: sim.Prepared, path: Path) -> None:
+    """The raw-C loop's input file (float64): x0, c0, par, dt, n_steps, chunk, E_int, E_half, errors."""
+    n_pad = p.n_chunks * p.chunk
+    assert p.E_int.shape == (n_pad + 1, sim.N_EXO) and p.E_half.shape == (n_pad, sim.N_EXO)
+    assert p.errors.shape == (n_pad, sim.N_NOISE)
+    parts = [p.x0, p.c0, p.par, [p.dt, p.n_steps, p.chunk], p.E_int, p.E_half, p.errors]
+    np.concatenate([np.ravel(np.asarray(a, dtype=np.float64)) for a in parts]).astype("=f8").tofile(path)
+
+
+def c_loop_timer(loop_bin: Path, lib: Path, p: sim.Prepared, tmp: Path, last: dict):
+    """Raw C: a timer running bench/loop.c once over the whole task; it returns the seconds of the
+    loop (timed inside the C program) and leaves the final x, c, stop code and step in `last`."""
+    data, out = tmp / "loop_in.f8", tmp / "loop_out.f8"
+    write_loop_data(p, data)
+
+    def timed() -> float:
+        text = subprocess.run([str(loop_bin), str(lib), p.function, str(data), str(out), "1"],
+                              capture_output=True, text=True, check=True).stdout
+        final = np.fromfile(out, dtype="=f8")
+        last.update(x=final[:sim.N_X], c=final[sim.N_X:sim.N_X + sim.N_C],
+                    code=int(final[-2]), step=int(final[-1]))
+        return float(text)
+
+    return timed
+
+
+def bench_task(cfg: dict, p: sim.Prepared, loop_bin: Path, lib: Path, tmp: Path) -> dict:
+    """Section 3: the paper's task end to end, the Python loop alone, the raw-C loop (interleaved),
+    and the check that both loops end in the same state."""
+    if p.function != "chunk_continuous":
+        raise RuntimeError(f"the default config runs {p.function}; bench/loop.c drives chunk_continuous only")
+    runs, c_last = [], {}
+    timers = {
+        "end_to_end": wall_timer(lambda: runs.append(sim.run_simulation(cfg))),
+        "python_loop": wall_timer(lambda: sim.loop(p)),
+        "raw_c_loop": c_loop_timer(loop_bin, lib, p, tmp, c_last),
+    }
+    log(f"paper task: end to end, Python loop, raw-C loop x {ROUNDS} rounds")
+    t = interleaved(timers)
+    t["end_to_end_outside_loop"] = [r.wall_time - r.metrics["loop_time"] for r in runs]
+    statuses = sorted({r.status for r in runs})
+    del runs
+    x_py, c_py, code_py, step_py = python_final_state(p)
+    s = {k: summary(v) for k, v in t.items()}
+    raw = s["raw_c_loop"]["median"]
+    ours, theirs = np.r_[c_last["x"], c_last["c"]], np.r_[x_py, c_py]
+    diff = rel_diff(ours, theirs)
+    same_stop = (code_py, step_py) == (c_last["code"], c_last["step"])
+    return {
+        "n_steps": p.n_steps, "dt": p.dt, "chunk": p.chunk, "function": p.function,
+        "status": statuses,
+        "s": s,
+        "python_loop_over_raw_c": s["python_loop"]["median"] / raw,
+        "end_to_end_over_raw_c": s["end_to_end"]["median"] / raw,
+        "us_per_step_raw_c": raw / p.n_steps * 1e6,
+        "agreement": {"max_rel_diff": diff, "bitwise": bool(np.array_equal(ours, theirs)),
+                      "stop": [code_py, step_py, c_last["code"], c_last["step"]], "tol": LOOP_TOL,
+                      "pass": diff <= LOOP_TOL and same_stop},
+    }
+
+
+# ---------------------------------------------------------------- 4. make generate / make build
+
+def subprocess_timer(cmd: list[str], env: dict, tmp_env: str | None = None, tmp_arg: bool = False):
+    """A timer for one run of `cmd` in ROOT with a fresh temporary folder, passed as the last
+    argument (tmp_arg) and/or as environment variable `tmp_env`; returns its wall time."""
+    def timed() -> float:
+        with tempfile.TemporaryDirectory(prefix="bench-make-") as folder:
+            run_env = {**env, tmp_env: folder} if tmp_env else env
+            t0 = time.perf_counter()
+            subprocess.run(cmd + ([folder] if tmp_arg else []), cwd=ROOT, env=run_env, check=True,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+            return time.perf_counter() - t0
+    return timed
+
+
+def bench_make() -> dict:
+    """Section 4: `make generate` (into a temporary folder) and `make build` (from scratch into an
+    empty build folder), interleaved, MAKE_REPEATS each, as the Makefile runs them (PYTHONHASHSEED=0)."""
+    env = {**os.environ, "PYTHONHASHSEED": "0"}
+    log(f"make generate, make build x {MAKE_REPEATS} rounds")
+    t = interleaved({
+        "generate": subprocess_timer([sys.executable, "-m", "derivation.generate"], env, tmp_arg=True),
+        "build": subprocess_timer([sys.executable, "-m", "tethered_sim._lib"], env, tmp_env="TETHERED_SIM_BUILD"),
+    }, MAKE_REPEATS)
+    return {k: summary(v) for k, v in t.items()}
+
+
+# ---------------------------------------------------------------- 5. targets
+
+def targets(fig: dict) -> dict:
+    """Each target: the measured figure, the limit and whether it is met."""
+    us, ratio = fig["control_law"]["us"], fig["control_law"]["ratio_to_raw_c"]
+    lam = "sympy_lambdify_per_assignment"
+    rows = {
+        "make_generate_s": (fig["make"]["generate"]["median"], "<=", 60.0),
+        "control_law_ops": (fig["arithmetic_ops"]["control"], "<=", 3000),
+        "control_law_raw_c_us": (us["compiled_raw_c"]["median"], "<=", 1.0),
+        "control_law_fast_path_us": (us["compiled_fast_path"]["median"], "<=", 2.0),
+        "lambdify_over_raw_c": (ratio[lam], ">=", 300.0),
+        "lambdify_over_fast_path": (us[lam]["median"] / us["compiled_fast_path"]["median"], ">=", 300.0),
+        "python_loop_over_raw_c_loop": (fig["paper_task"]["python_loop_over_raw_c"], "<=", 1.5),
+    }
+    return {k: {"measured": m, "op": op, "limit": lim, "pass": bool(m <= lim if op == "<=" else m >= lim)}
+            for k, (m, op, lim) in rows.items()}
+
+
+# ---------------------------------------------------------------- the table
+
+@dataclass
+class Row:
+    label: str
+    median: str = ""
+    spread: str = ""
+    n: str = ""
+    note: str = ""
+
+
+def _num(x: float) -> str:
+    return f"{x:.4g}" if abs(x) < 1e4 else f"{x:,.0f}"
+
+
+def _timing_row(label: str, s: dict, note: str = "") -> Row:
+    return Row(label, _num(s["median"]), f"{_num(s['min'])} – {_num(s['max'])}", str(s["n"]), note)
+
+
+def table(fig: dict) -> list:
+    """Rows of the one table (strings are section headings)."""
+    m, cl, task, mk, tg = fig["machine"], fig["control_law"], fig["paper_task"], fig["make"], fig["targets"]
+    us, r = cl["us"], cl["ratio_to_raw_c"]
+    n_asg = cl["n_assignments"]
+    rows: list = [f"1. control law, µs per evaluation (default task's plan at step {CONTROL_STEP}); "
+                  f"ratio = median / raw-C median"]
+    labels = [
+        ("sympy_lambdify_per_assignment",
+         f"(a) lambdify(numpy, cse=True) per program assignment ({n_asg}; inlining too slow) + solve"),
+        ("sympy_lambdify_program", "(a') lambdify(numpy), one function, the program as its CSE + solve"),
+        ("casadi_sx_vm", "(b) CasADi SX virtual machine, numpy arguments"),
+        ("casadi_sx_vm_dm_args", "(b') same, DM arguments (no numpy conversion)"),
+        ("compiled_casadi_call", "(c) compiled, ordinary call function('control')(*numpy)"),
+        ("compiled_casadi_call_dm_args", "(c') same, DM arguments (no numpy conversion)"),
+        ("compiled_fast_path", "(d) compiled, fast path FastCall('control').eval()"),
+        ("compiled_raw_c", f"(e) compiled, raw C (bench/harness.c, {HARNESS_CALLS:,} calls a repeat)"),
+    ]
+    rows += [_timing_row(label, us[k], f"{r[k]:,.1f}x raw C") for k, label in labels]
+    ag = cl["agreement"]
+    worst = max(ag["max_rel_diff"].values())
+    rows.append(Row("check: (a)-(c) (u_bar, xi) and (e) u_bar vs (d): max|diff|/max|value|",
+                    f"{worst:.2g}", "", "", f"{'PASS' if ag['pass'] else 'FAIL'} (tol {AGREE_TOL:g})"))
+
+    rows.append("2. arithmetic operations per generated function (manifest)")
+    for name, ops in fig["arithmetic_ops"].items():
+        rows.append(Row(f"{name}", "composed" if ops is None else str(ops)))
+
+    rows.append(f"3. the paper's task: {task['n_steps']} steps of {task['dt'] * 1e3:g} ms "
+                f"(default config), {task['function']} of {task['chunk']} steps per call; seconds")
+    rows.append(_timing_row("(i) end to end: run_simulation(cfg) wall time", task["s"]["end_to_end"],
+                            f"{task['end_to_end_over_raw_c']:.2f}x raw-C loop"))
+    rows.append(_timing_row("    of which outside the loop (prepare, log assembly, metrics)",
+                            task["s"]["end_to_end_outside_loop"]))
+    rows.append(_timing_row("(ii) Python loop alone: sim.loop(p), p = prepare(cfg)", task["s"]["python_loop"],
+                            f"{task['python_loop_over_raw_c']:.3f}x raw-C loop"))
+    rows.append(_timing_row("(iii) raw-C loop, same chunk calls (bench/loop.c)", task["s"]["raw_c_loop"],
+                            f"{task['us_per_step_raw_c']:.2f} µs per step"))
+    ag = task["agreement"]
+    rows.append(Row("check: raw-C loop final (x, c) vs Python loop: max|diff|/max|value|",
+                    f"{ag['max_rel_diff']:.2g}", "", "",
+                    f"{'PASS' if ag['pass'] else 'FAIL'} (tol {LOOP_TOL:g}; bitwise {'yes' if ag['bitwise'] else 'no'}"
+                    f"; same stop)"))
+    rows.append(Row("run_simulation status", ", ".join(task["status"])))
+
+    rows.append("4. build pipeline, seconds")
+    rows.append(_timing_row("make generate (python -m derivation.generate TMP)", mk["generate"]))
+    rows.append(_timing_row("make build, from scratch (python -m tethered_sim._lib, empty folder)", mk["build"]))
+
+    rows.append("5. targets")
+    names = {
+        "make_generate_s": "make generate [s]",
+        "control_law_ops": "control law arithmetic operations",
+        "control_law_raw_c_us": "control law in raw C [µs]",
+        "control_law_fast_path_us": "control law through the fast path [µs]",
+        "lambdify_over_raw_c": "speed-up raw C over sympy.lambdify (a) [x]",
+        "lambdify_over_fast_path": "speed-up fast path over sympy.lambdify (a) [x]",
+        "python_loop_over_raw_c_loop": "paper task: Python loop / raw-C loop [x]",
+    }
+    for k, label in names.items():
+        t = tg[k]
+        rows.append(Row(label, _num(t["measured"]), "", "",
+                        f"{'PASS' if t['pass'] else 'FAIL'} (target {t['op']} {t['limit']:g})"))
+    lam_p = us["sympy_lambdify_program"]["median"]
+    rows.append(Row("  (for reference, over (a') instead: raw C / fast path [x])",
+                    f"{r['sympy_lambdify_program']:,.0f} / {lam_p / us['compiled_fast_path']['median']:,.0f}"))
+    head = (f"tethered-sim bench, {m['date']}: median and min – max over n repeats, the methods of each "
+            f"section interleaved round-robin; ratios of medians from this run\n"
+            f"machine: nproc {m['nproc']}, {m['cpu']}; python {m['python']}, numpy {m['numpy']}, "
+            f"sympy {m['sympy']}, casadi {m['casadi']}, gcc {m['gcc']}\n"
+            f"load average (1 min): {m['load_average_start']:.2f} at start, {m['load_average_end']:.2f} at end"
+            f" (the bench itself adds up to 1; more: other processes shared the {m['nproc']} cores)\n"
+            f"library: {fig['library']} (generated stamp {fig['stamp']})")
+    return [head] + rows
+
+
+def render(rows: list) -> str:
+    """One fixed-width table; headings span the row."""
+    cols = ("figure", "median", "min – max", "n", "ratio / note")
+    body = [r for r in rows[1:] if isinstance(r, Row)]
+    w = [max(len(cols[0]), *(len(r.label) for r in body)), max(len(cols[1]), *(len(r.median) for r in body)),
+         max(len(cols[2]), *(len(r.spread) for r in body)), max(len(cols[3]), *(len(r.n) for r in body))]
+    line = lambda a, b, c, d, e: f"{a:<{w[0]}}  {b:>{w[1]}}  {c:>{w[2]}}  {d:>{w[3]}}  {e}".rstrip()
+    rule = "-" * (sum(w) + 8 + max(len(cols[4]), *(len(r.note) for r in body)))
+    out = [rows[0], rule, line(*cols), rule]
+    for r in rows[1:]:
+        if isinstance(r, Row):
+            out.append(line(r.label, r.median, r.spread, r.n, r.note))
+        else:
+            out += ["", r]
+    out.append(rule)
+    return "\n".join(out)
+
+
+# ---------------------------------------------------------------- main
+
+def main() -> int:
+    t0 = time.perf_counter()
+    fig = {"schema": SCHEMA, "machine": machine()}
+    with tempfile.TemporaryDirectory(prefix="bench-") as tmp_name:
+        tmp = Path(tmp_name)
+        # A private copy of the library: a concurrent rebuild in build/ deletes older libraries.
+        built = _lib.build()
+        lib = Path(shutil.copy2(built, tmp / built.name))
+        fig["library"] = lib.name
+        fig["stamp"] = _lib.manifest()["stamp"]
+        harness = compile_c(BENCH / "harness.c", tmp / "harness")
+        loop_bin = compile_c(BENCH / "loop.c", tmp / "loop")
+        log("prepare(default config)")
+        cfg = load_config()
+        p = sim.prepare(cfg)
+        fig["control_law"] = bench_control(p, harness, lib)
+        fig["arithmetic_ops"] = op_counts()
+        fig["paper_task"] = bench_task(cfg, p, loop_bin, lib, tmp)
+    fig["make"] = bench_make()
+    fig["targets"] = targets(fig)
+    fig["machine"]["load_average_end"] = load_average()
+    fig["bench_wall_s"] = time.perf_counter() - t0
+    Path("bench.json").write_text(json.dumps(fig, indent=2, sort_keys=True) + "\n")
+    print(render(table(fig)))
+    print(f"bench wall time {fig['bench_wall_s']:.0f} s; figures written to {Path.cwd() / 'bench.json'}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
