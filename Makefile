@@ -5,7 +5,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 export PYTHONHASHSEED := 0
 
-.PHONY: all venv generate build check-generated test test-fast sim bench clean
+.PHONY: all venv generate build check-generated test test-fast sim figures check-paper bench clean
 
 all: build
 
@@ -43,9 +43,17 @@ test-fast: build
 sim: build
 	$(VENV)/bin/tethered-sim run --out results
 
+## figures: every case of Sec. V, the Fig. 3 figures and report.md / report.json into figures/
+figures: build
+	$(VENV)/bin/tethered-sim cases --out figures
+
+## check-paper: the same into paper/, failing when one of the paper's claims does not hold
+check-paper: build
+	$(VENV)/bin/tethered-sim cases --out paper --check
+
 ## bench: performance figures (printed and written to bench.json)
 bench: build
 	$(PY) bench/bench.py
 
 clean:
-	rm -rf build results .pytest_cache
+	rm -rf build results figures paper .pytest_cache

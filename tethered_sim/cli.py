@@ -12,6 +12,7 @@ import json
 import sys
 
 from tethered_sim.config import CASE_DESCRIPTIONS, CASES, ENUMS, default_config_text, load_config, to_toml
+from tethered_sim import report
 from tethered_sim.results import check_out_dir, write_results
 
 PROG = "tethered-sim"
@@ -177,7 +178,7 @@ def _cmd_config(args) -> int:
 # that builds their parser with `set_defaults(func=_cmd_<name>)` to this tuple.
 # --------------------------------------------------------------------------
 
-SUBCOMMANDS = (_add_run, _add_config)
+SUBCOMMANDS = (_add_run, _add_config, report.add_parser)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -301,7 +301,7 @@ int tc_step(tc_state *s, const tc_params *p, double dt, const tc_sensors *sensor
     if (fabs(s->comp[0]) < TC_THRUST_MIN)                                          /* 1 op */
         return hold(s, p, out, TC_ERR_THRUST);
     /* body side of W_R: s_1^R ~ f_R e_z - m_R w_5 must not be parallel to w_7 (the world side,
-     * s_1^W x h^W, is the generated s1_x_h below); compared squared, scale-free.      30 ops */
+     * s_1^W x h^W, is the generated s1_x_h below); compared squared, scale-free.      32 ops */
     fl[0] = -p->m_R * sensors->acc[0];
     fl[1] = -p->m_R * sensors->acc[1];
     fl[2] = s->comp[0] - p->m_R * sensors->acc[2];
@@ -314,7 +314,7 @@ int tc_step(tc_state *s, const tc_params *p, double dt, const tc_sensors *sensor
            + sensors->mag[2] * sensors->mag[2];
     if (!(fl2 > TC_TENSION_MIN * TC_TENSION_MIN))
         return hold(s, p, out, TC_ERR_TENSION);
-    if (!(nc2 >= TC_PARALLEL_MIN * TC_PARALLEL_MIN * fl2 * mag2))
+    if (!(mag2 > 0.0 && nc2 >= TC_PARALLEL_MIN * TC_PARALLEL_MIN * fl2 * mag2))
         return hold(s, p, out, TC_ERR_PARALLEL);
 
     work = &s->work;

@@ -1,0 +1,38 @@
+"""Sec. V report: derived figures and the full `tethered-sim cases` run."""
+import json
+
+import numpy as np
+import pytest
+
+from tethered_sim import report
+from tethered_sim.cli import main
+from tethered_sim.results import LOG_COLUMNS, col
+
+
+def test_position_error_and_windows():
+    log = np.zeros((3, len(LOG_COLUMNS)))
+    log[:, col("t")] = [0.0, 1.0, 2.0]
+    for s in ("", "_d", "_hat"):
+        log[:, col("l" + s)] = 2.0
+        log[:, col("phi" + s)] = np.pi / 2
+    log[:, col("l_d")] = [2.0, 2.1, 2.3]          # radial offsets 0, 0.1, 0.3 m
+    np.testing.assert_allclose(report.position_error(log), [0, 0.1, 0.3], atol=1e-12)
+    np.testing.assert_allclose(report.position_error(log, "estimate"), 0, atol=1e-12)
+    assert report.windowed_max(log[:, 0], np.array([3.0, 1.0, 2.0]), 0, 2, width=1) == [3.0, 1.0]
+
+
+@pytest.mark.slow
+def test_cases_report(tmp_path, capsys):
+    out = tmp_path / "fig"
+    assert main(["cases", "--out", str(out)]) == 0
+    data = json.loads((out / "report.json").read_text())
+    assert set(data["runs"]) == set(report.RUNS)
+    assert data["runs"]["a"]["status"] == "ok"
+    claims = {(c["case"], c["paper"]): c for c in data["claims"]}
+    assert claims[("a", "after the convergence of the observer (less than one second)")]["holds"]
+    for f in ("fig3a_tracking.png", "fig3b_estimation.png", "fig3c_case_d.png", "report.md"):
+        assert (out / f).stat().st_size > 1000
+    assert "claims hold" in capsys.readouterr().out
+    # --check fails exactly when a claim does not hold
+    expect = 0 if data["claims_holding"] == data["claims_total"] else 1
+    assert main(["cases", "--out", str(out), "--check"]) == expect
