@@ -39,7 +39,9 @@ def test_defaults_reproduce_paper_sec_v():
     assert d["observer"] == {"epsilon": 0.1, "roots": [-3.0, -4.0], "attitude_filter_gain": 0.0}
     assert d["sim"]["dt"] == 0.001 and d["sim"]["duration"] == 60.0
     assert d["initial"]["estimate_error"] == [0.05, 0.1, 0.05, 0.1, 0.05, 0.1]
-    assert set(d["sensors"]) == {"encoder_l", "encoder_phi", "encoder_delta", "accelerometer", "gyroscope", "magnetometer"}
+    assert set(d["sensors"]) == {"encoder_l", "encoder_phi", "encoder_delta", "accelerometer", "gyroscope",
+                                 "magnetometer", "platform"}
+    assert all(v == 0.0 for k, v in d["sensors"]["platform"].items() if k.endswith("noise_std"))
     assert math.isclose(math.hypot(*d["environment"]["h_W"]), 1.0, abs_tol=1e-12)
     assert {"platform", "trajectory"} <= set(d)
 
@@ -251,7 +253,7 @@ def test_case_presets():
     assert load_config(case="a") == default_config()
     assert CASES["b"]["truth"]["m_R_scale"] == 0.95 and CASES["b"]["controller"]["integral"] is True
     assert CASES["c"]["controller"]["platform_derivatives"] == 0
-    assert CASES["d"]["sim"]["mode"] == "sampled" and len(CASES["d"]["sensors"]) == 6
+    assert CASES["d"]["sim"]["mode"] == "sampled" and len(CASES["d"]["sensors"]) == 7
     assert CASES["e"]["vehicle"]["link_offset"] == [0.0, 0.0, -0.05]
     assert CASES["f"]["controller"]["kind"] == "baseline"
     for case in "bcdef":

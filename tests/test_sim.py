@@ -111,3 +111,17 @@ def test_non_finite_value_stops_the_run_with_its_time():
     logs, codes, diags, stop_code, stop_step = loop(p)
     assert stop_code & 8 and stop_step == 500
     assert np.isfinite(logs[:500]).all()
+
+
+def test_platform_measurement_errors_reach_only_the_controller():
+    sets = ["sim.duration=1", "sensors.platform.velocity_noise_std=0.05",
+            "sensors.platform.attitude_noise_std=0.01", "sensors.platform.rate=100"]
+    noisy, clean = prepare(load_config(sets=sets)), prepare(load_config(sets=["sim.duration=1"]))
+    np.testing.assert_array_equal(noisy.E_int[:, 33:], clean.E_int[:, 33:])        # truth's platform exact
+    dv = noisy.E_int[:, 9:12] - clean.E_int[:, 9:12]
+    assert 0.02 < dv.std() < 0.08
+    assert np.all(dv[:10] == dv[0])                                                 # held at 100 Hz
+    R = noisy.E_int[:, 0:9].reshape(-1, 3, 3)
+    np.testing.assert_allclose(R @ R.transpose(0, 2, 1), np.broadcast_to(np.eye(3), R.shape), atol=1e-12)
+    again = prepare(load_config(sets=sets))
+    np.testing.assert_array_equal(again.E_half, noisy.E_half)                       # seeded

@@ -12,8 +12,10 @@ import json
 import sys
 
 from tethered_sim.config import CASE_DESCRIPTIONS, CASES, ENUMS, default_config_text, load_config, to_toml
+from tethered_sim.export import add_parser as _add_export
 from tethered_sim import report
 from tethered_sim.results import check_out_dir, write_results
+from tethered_sim.sweep import add_parser as _add_sweep
 
 PROG = "tethered-sim"
 
@@ -178,7 +180,7 @@ def _cmd_config(args) -> int:
 # that builds their parser with `set_defaults(func=_cmd_<name>)` to this tuple.
 # --------------------------------------------------------------------------
 
-SUBCOMMANDS = (_add_run, _add_config, report.add_parser)
+SUBCOMMANDS = (_add_run, _add_config, report.add_parser, _add_sweep)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -240,6 +240,10 @@ _NOISE = {
     "accelerometer": {"noise_std": 0.03},
     "gyroscope": {"noise_std": 7e-4},
     "magnetometer": {"noise_std": 0.004, "rate": 75.0},
+    # w_1 from a GNSS-aided INS on the ground robot at 100 Hz: velocity 0.02 m/s, attitude
+    # 1e-3 rad (0.06 deg), angular rate as the gyroscope above.
+    "platform": {"velocity_noise_std": 0.02, "attitude_noise_std": 1e-3, "rate_noise_std": 7e-4,
+                 "rate": 100.0},
 }
 _NOISY = {"sim": {"mode": "sampled"}, "sensors": _NOISE, "observer": {"attitude_filter_gain": 1.0}}
 
@@ -449,7 +453,7 @@ _POSITIVE = (
     "observer.epsilon", "sim.duration", "sim.dt", "sim.control_rate", "sensors.*.rate",
     "limits.thrust_max", "limits.winch_torque_max", "metrics.observer_tolerance",
 )
-_NON_NEGATIVE = ("sensors.*.noise_std", "sim.log_every", "sim.seed", "metrics.settle_time",
+_NON_NEGATIVE = ("sensors.*.noise_std", "sensors.platform.*_noise_std", "sim.log_every", "sim.seed", "metrics.settle_time",
                  "observer.attitude_filter_gain")
 _NEGATIVE_POLES = ("controller.poles_q", "controller.poles_fpsi", "controller.integral_pole", "observer.roots")
 ENUMS = {

@@ -3,9 +3,10 @@
 The fused step adds these errors to the ideal measurements it computes from the
 truth: w_2 = l (winch encoder), w_3 = phi, w_4 = delta (gimbal encoders),
 w_5 accelerometer R_R^T (p_ddot + g e_z), w_6 gyroscope w_R, w_7 magnetometer
-R_R^T h^W. The platform state w_1 is taken as exact (up to the derivative
-truncation of case c). In sampled mode each channel is refreshed only at its
-own rate (the sample flags); in continuous mode rates are ignored.
+R_R^T h^W. The platform state w_1 (R_C, v_C, w_C) gets its own errors, applied to
+the controller's copy of the platform motion (platform_errors). In sampled mode each
+channel is refreshed only at its own rate (the sample flags); in continuous mode the
+on-board sensor rates are ignored.
 """
 from __future__ import annotations
 
@@ -45,3 +46,38 @@ def perturbations(cfg_sensors: dict, n_steps: int, dt: float, seed: int):
         errors[:, first:first + n] = held + np.asarray(spec["bias"], dtype=float)
         fresh[:, first:first + n] = f[:, None]
     return errors, fresh
+
+
+def _rotation(v: np.ndarray) -> np.ndarray:
+    """exp([v]x) for rows of rotation vectors v (n, 3) (Rodrigues)."""
+    th = np.linalg.norm(v, axis=1)
+    k = np.where(th[:, None] > 0, v / np.maximum(th, 1e-300)[:, None], 0.0)
+    K = np.zeros((len(v), 3, 3))
+    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -k[:, 2], k[:, 1], -k[:, 0]
+    K = K - K.transpose(0, 2, 1)
+    s, c = np.sin(th)[:, None, None], np.cos(th)[:, None, None]
+    return np.eye(3) + s * K + (1 - c) * (K @ K)
+
+
+def platform_errors(spec: dict, t: np.ndarray, seed: int, platform_rows: np.ndarray) -> np.ndarray | None:
+    """The controller's copy of the platform vectors (n, 33) with the errors of w_1 applied (None: no error).
+
+    R_C is perturbed by a small rotation exp([n]x) (body side), v_C and omega_C by
+    additive bias + noise; every error is held between the samples of `spec["rate"]`.
+    """
+    sa, sv, sw = (float(spec[k]) for k in ("attitude_noise_std", "velocity_noise_std", "rate_noise_std"))
+    bv, bw = np.asarray(spec["velocity_bias"], float), np.asarray(spec["rate_bias"], float)
+    if sa == sv == sw == 0 and not bv.any() and not bw.any():
+        return None
+    out = np.array(platform_rows, dtype=float)
+    sample = np.floor(t * float(spec["rate"]) + 1e-9).astype(np.int64)
+    sample -= sample[0]
+    rng = np.random.default_rng([int(seed), len(SENSORS)])
+    draws = rng.standard_normal((int(sample[-1]) + 1, 9))[sample]
+    n = len(t)
+    if sa > 0:
+        R = out[:, 0:9].reshape(n, 3, 3) @ _rotation(sa * draws[:, 0:3])
+        out[:, 0:9] = R.reshape(n, 9)
+    out[:, 9:12] += sv * draws[:, 3:6] + bv
+    out[:, 21:24] += sw * draws[:, 6:9] + bw
+    return out

@@ -71,9 +71,9 @@ def exo_rows(t: np.ndarray, platform, trajectory):
     return np.ascontiguousarray(rows), ps, ds
 
 
-def truncate_platform(rows: np.ndarray, known: int) -> np.ndarray:
+def truncate_platform(rows: np.ndarray, known: int, columns: int = N_EXO) -> np.ndarray:
     """A copy of exo rows whose controller platform keeps only v_C^(k), w_C^(k) for k <= known (case c)."""
-    out = rows.copy()
+    out = rows[:, :columns].copy()
     for k in range(known + 1, 4):
         out[:, 9 + 3 * k: 12 + 3 * k] = 0.0
         out[:, 21 + 3 * k: 24 + 3 * k] = 0.0
@@ -206,9 +206,16 @@ def prepare(cfg: dict) -> Prepared:
     # one evaluation on the grid of steps and midpoints (RK4 stage times), split afterwards
     E_all = exo_rows(np.arange(2 * n_pad + 1) * (dt / 2), platform, trajectory)[0]
     exact = np.ascontiguousarray(E_all[0::2])
-    E_int, E_half = exact, np.ascontiguousarray(E_all[1::2])
-    if known < 3:                                    # the controller's copy lacks higher derivatives
-        E_int, E_half = truncate_platform(exact, known), truncate_platform(E_half, known)
+    plat_meas = sensors.platform_errors(cfg["sensors"]["platform"], np.arange(2 * n_pad + 1) * (dt / 2),
+                                        sim["seed"], E_all[:, 0:33])
+    if known < 3 or plat_meas is not None:           # the controller's copy of the platform differs
+        measured = truncate_platform(E_all, known)
+        if plat_meas is not None:
+            measured[:, 0:33] = truncate_platform(plat_meas, known, columns=33)
+        E_int = np.ascontiguousarray(measured[0::2])
+    else:
+        measured, E_int = E_all, exact
+    E_half = np.ascontiguousarray(measured[1::2])
     plan = np.unique(np.r_[np.arange(0, n_steps + 1, max(1, int(round(PLAN_CHECK_PERIOD / dt)))), n_steps])
     check_plan(exact[plan, 54:75], exact[plan, 0:33], t_int[plan], nom, cfg["limits"])
 
