@@ -48,22 +48,30 @@ class Program:
         return sp.Matrix(mat.rows, mat.cols,
                          lambda i, j: self.let(f"{name}_{i}{j}", mat[i, j]))
 
-    def differentiate(self, derivs: dict, start: int = 0, stop: int | None = None,
-                      suffix: str = "_d") -> None:
-        """Append the time derivatives of assignments[start:stop].
+    def forward(self, tangents: dict, start: int = 0, stop: int | None = None, suffix: str = "_d") -> dict:
+        """Forward-mode pass over assignments[start:stop]: append z_suffix := sum_s dz/ds * tangents[s].
 
-        `derivs` maps symbols to their time derivatives: leaves must be present
-        (symbols missing from it are constants); the derivative symbols of the
-        differentiated assignments are added to it.
+        `tangents` maps symbols to their tangents (symbols missing from it have none) and gets
+        the tangent of every differentiated assignment added; it is returned for convenience.
         """
         stop = len(self.assignments) if stop is None else stop
         for sym, expr in self.assignments[start:stop]:
             total = sp.Integer(0)
             for s in _sorted_symbols(expr):
-                ds = derivs.get(s, 0)
-                if ds != 0:
-                    total += sp.diff(expr, s) * ds
-            derivs[sym] = self.let(sym.name + suffix, total)
+                ts = tangents.get(s, 0)
+                if ts != 0:
+                    total += sp.diff(expr, s) * ts
+            tangents[sym] = self.let(sym.name + suffix, total)
+        return tangents
+
+    def differentiate(self, derivs: dict, start: int = 0, stop: int | None = None,
+                      suffix: str = "_d") -> None:
+        """Append the time derivatives of assignments[start:stop].
+
+        `derivs` maps leaves to their time derivatives along the dynamics (leaves missing
+        from it are constants); the derivative symbols of the assignments are added to it.
+        """
+        self.forward(derivs, start, stop, suffix)
 
     def tangent(self, seeds: dict, start: int = 0, stop: int | None = None,
                 suffix: str = "_t") -> dict:
@@ -72,17 +80,7 @@ class Program:
         Returns the map of every touched symbol to its tangent; used for the
         input columns of E_bar (the ū-directions of the second derivative).
         """
-        tangents = dict(seeds)
-        stop = len(self.assignments) if stop is None else stop
-        for sym, expr in self.assignments[start:stop]:
-            total = sp.Integer(0)
-            for s in _sorted_symbols(expr):
-                ts = tangents.get(s, 0)
-                if ts != 0:
-                    total += sp.diff(expr, s) * ts
-            if total != 0:
-                tangents[sym] = self.let(sym.name + suffix, total)
-        return tangents
+        return self.forward(dict(seeds), start, stop, suffix)
 
     def expr_of(self, sym: sp.Symbol) -> sp.Expr:
         """The expression assigned to program symbol `sym`."""

@@ -55,3 +55,12 @@ def integrate_model(platform, params, u_bar_fn, x0, R_C0, t_eval):
                     t_eval=t_eval)
     assert sol.success, sol.message
     return sol.y.T
+
+
+def companion(k):
+    """Companion matrix of s^n + k_1 s^(n-1) + ... + k_n, state (e, e_dot, ..., e^(n-1))."""
+    n = len(k)
+    A = np.zeros((n, n))
+    A[:-1, 1:] = np.eye(n - 1)
+    A[-1] = -np.asarray(k)[::-1]
+    return A

@@ -8,7 +8,7 @@ from tethered_sim._lib import evaluate
 from tethered_sim.control import Gains, poly_gains
 from tethered_sim.layout import Params
 from tests import points
-from tests.reference import WobblyPlatform, integrate_model, rot_zyx
+from tests.reference import WobblyPlatform, companion, integrate_model, rot_zyx
 
 
 def test_poly_gains():
@@ -50,14 +50,6 @@ def desired(t):
                          for k in range(n)])
     q = np.vstack([sine(0.3, 0.5, 2.0, t, 5), sine(0.2, 0.7, 1.3, t, 5), sine(0.1, 0.4, 0.0, t, 5, 1.0)])
     return q, sine(0.5, 0.3, 3.0, t, 3), sine(0.2, 0.2, 0.1, t, 3)
-
-
-def companion(k):
-    n = len(k)
-    A = np.zeros((n, n))
-    A[:-1, 1:] = np.eye(n - 1)
-    A[-1] = -np.asarray(k)[::-1]
-    return A
 
 
 def test_exact_tracking_with_chosen_poles():

@@ -8,16 +8,9 @@ from tethered_sim.config import load_config
 from tethered_sim.control import poly_gains
 from tethered_sim.results import col
 from tethered_sim.sim import prepare, run_simulation
+from tests.reference import companion
 
 OUTPUTS = ("l", "phi", "delta", "f_L", "psi")
-
-
-def companion(k):
-    n = len(k)
-    A = np.zeros((n, n))
-    A[:-1, 1:] = np.eye(n - 1)
-    A[-1] = -np.asarray(k)[::-1]
-    return A
 
 
 def initial_output_errors(p):

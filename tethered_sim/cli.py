@@ -180,7 +180,7 @@ def _cmd_config(args) -> int:
 # that builds their parser with `set_defaults(func=_cmd_<name>)` to this tuple.
 # --------------------------------------------------------------------------
 
-SUBCOMMANDS = (_add_run, _add_config, report.add_parser, _add_sweep)
+SUBCOMMANDS = (_add_run, _add_config, report.add_parser, _add_sweep, _add_export)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -259,7 +259,7 @@ def _function_inputs(rec: Recorded, k: int, cfg: dict) -> dict:
         "decoupling": [x_hat, plat, model],
         "model": [x_hat, plat, model],
         "flatness": [yd, plat, model],
-        "truth": [x, [comp[0], *c_now[16:19], comp[2]], plat_w, truth_par],
+        "truth": [x, [comp[0], *c_now[16:19], comp[2] * par[43]], plat_w, truth_par],
         "relative": [x, plat_w[0:3], plat_w[3:6], exo[42:51], exo[51:54], o],
     }
 
@@ -318,8 +318,6 @@ def task_blocks(rec: Recorded, cfg: dict) -> dict:
     p = rec.p
     n = p.n_steps
     E, H = p.E_int[:n + 1], p.E_half[:n]
-    if not (np.array_equal(E[:, 42:51], E[:, 0:9]) and np.array_equal(E[:, 51:54], E[:, 21:24])):
-        raise ExportError("internal: the controller's platform rows do not carry the true R_C, w_C")
     n_c = int(round(p.T_c / p.dt))
     log_every = int(cfg["sim"]["log_every"]) or max(1, int(round(0.01 / p.dt)))
     err = []
@@ -327,8 +325,10 @@ def task_blocks(rec: Recorded, cfg: dict) -> dict:
         e = rec.metrics["errors"][name]
         err.append([e["rms"] if e["rms"] is not None else np.nan, e["max_abs"] if e["max_abs"] is not None else np.nan])
     blocks = {
+        # dt, steps, steps per update, T_c, log_every, settle_time, stop_on_slack, winch torque
+        # scale r_W,nominal / r_W,true (the truth gets tau_W_bar * scale)
         "run": [p.dt, n, n_c, p.T_c, log_every, float(cfg["metrics"]["settle_time"]),
-                1.0 if cfg["sim"]["on_slack"] == "stop" else 0.0],
+                1.0 if cfg["sim"]["on_slack"] == "stop" else 0.0, p.par[43]],
         "params": params_vector(cfg),
         "truth_params": p.par[6:15],
         "x0": p.x0,
@@ -338,6 +338,8 @@ def task_blocks(rec: Recorded, cfg: dict) -> dict:
         "python_errors": np.array(err),
         "python_x_final": rec.x[n],
     }
+    if not (np.array_equal(E[:, 42:51], E[:, 0:9]) and np.array_equal(E[:, 51:54], E[:, 21:24])):
+        blocks["exo_frame"] = E[:, 42:54]     # true R_C, w_C (the controller's copy has errors)
     fresh = p.flags[:n, 1:13]
     errors = p.errors[:n]
     if np.any(errors != 0.0) or np.any(fresh < 0.5):
@@ -488,11 +490,18 @@ def write_sources(out: Path, export_info: str) -> dict:
 
 def export_config(config: str | None = None, sets=(), case: str = "a") -> dict:
     """The resolved configuration of an export: the sampled mode is forced, feedback must be observer."""
+    from .config import ConfigError
+
     cfg = load_config(config, list(sets) + ['sim.mode="sampled"'], case)
     if cfg["sim"]["feedback"] != "observer":
-        from .config import ConfigError
         raise ConfigError("sim.feedback: the exported controller closes the loop on the observer; "
                           "set sim.feedback = \"observer\"")
+    if cfg["controller"].get("kind", "decoupling") != "decoupling":
+        raise ConfigError(f"controller.kind = {cfg['controller']['kind']!r}: only the paper's law "
+                          "(\"decoupling\") is exported")
+    if float(cfg["observer"].get("attitude_filter_gain", 0.0)) != 0.0:
+        raise ConfigError("observer.attitude_filter_gain: the exported controller uses W_R directly "
+                          "(the paper's Sec. IV); set it to 0")
     return cfg
 
 

@@ -128,6 +128,7 @@ class Platform:
         self.kind = kind
         self.params = params
         self._motion = motion  # time jet of order K+1 -> (p, roll, pitch, yaw), orders >= K
+        self._memo_key = None  # set by make_platform: (kind, params) determine the motion
 
     def jets(self, t, order: int = ORDER) -> PlatformJets:
         """Position, rotation and angular-velocity jets at times t."""
@@ -139,6 +140,14 @@ class Platform:
     def sample(self, t) -> PlatformSample:
         """Platform state and derivatives at times t, shape (N,) [s]."""
         t = np.array(t, dtype=float, ndmin=1)  # own copy: the sample is immutable
+        hit = _SAMPLE_MEMO.get(self._memo_key, t)
+        if hit is not None:
+            return PlatformSample(t=t, **{k: getattr(hit, k).copy() for k in _SAMPLE_ARRAYS})
+        out = self._sample(t)
+        _SAMPLE_MEMO.put(self._memo_key, t, out)
+        return out
+
+    def _sample(self, t: np.ndarray) -> PlatformSample:
         n = len(t)
         out = PlatformSample(t=t, p=np.empty((n, 3)), p_dot=np.empty((n, 3)), p_ddot=np.empty((n, 3)),
                              R=np.empty((n, 3, 3)), v=np.empty((n, 4, 3)), w=np.empty((n, 4, 3)),
@@ -166,6 +175,41 @@ class Platform:
 
     def __repr__(self) -> str:
         return f"Platform(kind={self.kind!r}, params={self.params!r})"
+
+
+class SampleMemo:
+    """The last few samples per (key, times): a sweep samples the same motion on the same grid
+    run after run.  Only exact repeats hit (same key, bitwise equal times); callers get copies."""
+
+    def __init__(self, size: int = 2):
+        self.size = size
+        self._items: list = []          # (key, t, value), most recent last
+
+    def get(self, key, t: np.ndarray):
+        if key is None:
+            return None
+        for i, (k, kt, value) in enumerate(self._items):
+            if k == key and kt.shape == t.shape and np.array_equal(kt, t):
+                self._items.append(self._items.pop(i))
+                return value
+        return None
+
+    def put(self, key, t: np.ndarray, value) -> None:
+        if key is None or self.size < 1:
+            return
+        self._items.append((key, t.copy(), value))
+        del self._items[:-self.size]
+
+    def clear(self) -> None:
+        self._items.clear()
+
+
+_SAMPLE_ARRAYS = ("p", "p_dot", "p_ddot", "R", "v", "w", "yaw")
+_SAMPLE_MEMO = SampleMemo()
+
+
+def _memo_key(kind: str, params: Mapping):
+    return (kind, tuple(sorted((k, repr(v)) for k, v in params.items())))   # repr: -0.0 != 0.0
 
 
 # ---- kinematics -----------------------------------------------------------------------
@@ -416,4 +460,6 @@ def make_platform(cfg: Mapping | None = None) -> Platform:
             tab = _table(cfg, name)
             params[name] = (_expr_params(tab, name == kind) if name == "expr"
                             else _numeric_params(name, tab))
-    return Platform(kind, params[kind], _MOTIONS[kind](params[kind]))
+    platform = Platform(kind, params[kind], _MOTIONS[kind](params[kind]))
+    platform._memo_key = _memo_key(kind, params[kind])
+    return platform

@@ -27,7 +27,7 @@ import numpy as np
 
 from . import jets as J
 from .jets import Jet
-from .platform import PlatformSample
+from .platform import PlatformSample, SampleMemo
 
 __all__ = ["DesiredSample", "Trajectory", "TrajectoryConfigError", "TRAJECTORY_DEFAULTS",
            "TRAJECTORY_DOCS", "make_trajectory", "MAX_DELTA"]
@@ -54,6 +54,7 @@ MAX_DELTA = math.radians(80.0)  # [rad] bound on |delta|, far from the singulari
 STAGE = 0.6  # fraction of a take-off/landing window used by each of the climb and spread blends
 ORDER = 4    # derivatives of q carried
 SAMPLE_BLOCK = 8192  # samples per block in Trajectory.sample (performance only)
+_PLAN_MEMO = SampleMemo()  # the last plans sampled (a sweep repeats the same plan on the same grid)
 
 
 class TrajectoryConfigError(ValueError):
@@ -124,6 +125,18 @@ class Trajectory:
         t = np.array(t, dtype=float, ndmin=1)
         if platform_sample.t.shape != t.shape or not np.array_equal(platform_sample.t, t):
             raise ValueError("platform_sample was taken at different times than t")
+        key = (("trajectory", tuple(sorted((k, repr(v)) for k, v in self.params.items())))
+               if type(self) is Trajectory else None)          # a subclass may plan differently
+        hit = _PLAN_MEMO.get(key, t)
+        if hit is None:
+            hit = self._plan(t)
+            _PLAN_MEMO.put(key, t, hit)
+        q, f_L, r_all = (a.copy() for a in hit)
+        psi = platform_sample.yaw + np.array([self.params["yaw_offset"], 0.0, 0.0])
+        return DesiredSample(t=t, q=q, f_L=f_L, psi=psi, r=r_all)
+
+    def _plan(self, t: np.ndarray):
+        """(q, f_L, r) at times t: everything that depends on the plan only."""
         n = len(t)
         q, f_L, r_all = np.empty((n, 3, ORDER + 1)), np.empty((n, 3)), np.empty((n, 3))
         # per-sample quantities, evaluated block by block (same numbers, working set in cache)
@@ -140,8 +153,7 @@ class Trajectory:
             q[b, 0], q[b, 1], q[b, 2] = l.derivs.T, phi.derivs.T, delta.derivs.T
             f_L[b] = self.tension(Jet.time(t[b], 2)).derivs.T
             r_all[b] = r._c[0]
-        psi = platform_sample.yaw + np.array([self.params["yaw_offset"], 0.0, 0.0])
-        return DesiredSample(t=t, q=q, f_L=f_L, psi=psi, r=r_all)
+        return q, f_L, r_all
 
     def __repr__(self) -> str:
         return f"Trajectory({self.params!r})"

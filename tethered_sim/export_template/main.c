@@ -47,14 +47,19 @@ static double wrap(double e)
     return py_mod(e + PI, 2.0 * PI) - PI;
 }
 
-/* the truth: x_dot, link tension f_L and the ideal accelerometer for inputs u, platform pw */
-static void truth(const double *x, const double *u, const double *pw, const double *tp, double *x_dot,
-                  double *f_L, double *acc)
+/* the truth: x_dot, link tension f_L and the ideal accelerometer for inputs u, platform pw; the
+ * winch gets the commanded tau_W_bar * scale (scale = r_W,nominal / r_W,true: a drum-radius error) */
+static void truth(const double *x, const double *u, const double *pw, const double *tp, double tau_scale,
+                  double *x_dot, double *f_L, double *acc)
 {
     const double *arg[8];
-    double *res[10];
+    double *res[10], ut[5];
+    int i;
+    for (i = 0; i < 4; i++)
+        ut[i] = u[i];
+    ut[4] = u[4] * tau_scale;
     arg[0] = x;
-    arg[1] = u;
+    arg[1] = ut;
     arg[2] = pw;
     arg[3] = tp;
     res[0] = x_dot;
@@ -95,7 +100,7 @@ static void inputs_at(const double *comp, const double *u_bar, double tau, doubl
 int main(int argc, char **argv)
 {
     const char *path = argc > 1 ? argv[1] : "data/task.bin";
-    const double *run, *pv, *tp, *x0, *c0, *exo, *half, *err = NULL, *fresh = NULL, *py_err, *py_x;
+    const double *run, *pv, *tp, *x0, *c0, *exo, *half, *frame, *err = NULL, *fresh = NULL, *py_err, *py_x;
     tc_data d;
     tc_params p;
     tc_state s;
@@ -103,8 +108,8 @@ int main(int argc, char **argv)
     tc_sensors w;
     double x[N_X], xs[N_X], h1[N_X], h2[N_X], h3[N_X], h4[N_X], u[5], acc[3], f1, f2, f3, f4;
     double q[3], q_dot[3], R_R[9], meas[12], held[12], comp[4], u_hold[5], tau_prev[3], dt, T_c, settle;
-    double sum2[5] = {0}, emax[5] = {0}, xdiff = 0.0, nq;
-    long n_steps, n_c, log_every, k, n_err = 0, rows;
+    double sum2[5] = {0}, emax[5] = {0}, xdiff = 0.0, nq, tau_scale;
+    long n_steps, n_c, log_every, k, n_err = 0, rows, c0_cols = 0;
     int stop_on_slack, i, j, status = TC_OK, stopped = 0;
     clock_t c_start, c_total;
 
@@ -114,14 +119,14 @@ int main(int argc, char **argv)
     }
     if (tc_data_load(path, &d) != 0)
         return 2;
-    run = tc_data_get(&d, "run", 1, 7, NULL, NULL);
+    run = tc_data_get(&d, "run", 1, 8, NULL, NULL);
     pv = tc_data_get(&d, "params", 1, 21, NULL, NULL);
     tp = tc_data_get(&d, "truth_params", 1, 9, NULL, NULL);
     x0 = tc_data_get(&d, "x0", 1, N_X, NULL, NULL);
-    c0 = tc_data_get(&d, "c0", 1, 32, NULL, NULL);
+    c0 = tc_data_get(&d, "c0", 1, -1, NULL, &c0_cols);
     py_err = tc_data_get(&d, "python_errors", 5, 2, NULL, NULL);
     py_x = tc_data_get(&d, "python_x_final", 1, N_X, NULL, NULL);
-    if (!run || !pv || !tp || !x0 || !c0 || !py_err || !py_x) {
+    if (!run || !pv || !tp || !x0 || !c0 || c0_cols < 20 || !py_err || !py_x) {
         fprintf(stderr, "%s: missing blocks\n", path);
         tc_data_free(&d);
         return 2;
@@ -133,8 +138,10 @@ int main(int argc, char **argv)
     log_every = (long)run[4];
     settle = run[5];
     stop_on_slack = run[6] != 0.0;
+    tau_scale = run[7];
     exo = tc_data_get(&d, "exo", n_steps + 1, 63, NULL, NULL);
     half = tc_data_get(&d, "exo_half", n_steps, 9, NULL, NULL);
+    frame = tc_data_get(&d, "exo_frame", n_steps + 1, 12, NULL, NULL);   /* only with platform errors */
     if (tc_data_get(&d, "sensor_errors", -1, -1, &rows, NULL)) {
         err = tc_data_get(&d, "sensor_errors", n_steps, 12, NULL, NULL);
         fresh = tc_data_get(&d, "sensor_fresh", n_steps, 12, NULL, NULL);
@@ -173,7 +180,8 @@ int main(int argc, char **argv)
     c_start = clock();
     for (k = 0; k < n_steps; k++) {
         const double *row = exo + 63 * k, *plat = row, *pw = row + 33, *yd = row + 42;
-        const double *R_C = plat, *w_C = plat + 21, *pw_half = half + 9 * k, *pw_next = row + 63 + 33;
+        const double *R_C = frame ? frame + 12 * k : plat, *w_C = frame ? frame + 12 * k + 9 : plat + 21;
+        const double *pw_half = half + 9 * k, *pw_next = row + 63 + 33;
 
         /* sensors of Table I from the truth (+ errors), each channel refreshed at its rate */
         relative(x, pw, R_C, w_C, tp + 6, q, q_dot, R_R);
@@ -182,7 +190,7 @@ int main(int argc, char **argv)
         u[2] = tau_prev[1];
         u[3] = tau_prev[2];
         u[4] = comp[2];
-        truth(x, u, pw, tp, h1, &f1, acc);
+        truth(x, u, pw, tp, tau_scale, h1, &f1, acc);
         for (i = 0; i < 3; i++) {
             meas[i] = q[i];
             meas[3 + i] = acc[i];
@@ -223,18 +231,18 @@ int main(int argc, char **argv)
 
         /* truth: RK4 over dt with the inputs held */
         inputs_at(comp, u_hold, 0.0, u);
-        truth(x, u, pw, tp, h1, &f1, acc);
+        truth(x, u, pw, tp, tau_scale, h1, &f1, acc);
         for (i = 0; i < N_X; i++)
             xs[i] = x[i] + dt / 2 * h1[i];
         inputs_at(comp, u_hold, dt / 2, u);
-        truth(xs, u, pw_half, tp, h2, &f2, acc);
+        truth(xs, u, pw_half, tp, tau_scale, h2, &f2, acc);
         for (i = 0; i < N_X; i++)
             xs[i] = x[i] + dt / 2 * h2[i];
-        truth(xs, u, pw_half, tp, h3, &f3, acc);
+        truth(xs, u, pw_half, tp, tau_scale, h3, &f3, acc);
         for (i = 0; i < N_X; i++)
             xs[i] = x[i] + dt * h3[i];
         inputs_at(comp, u_hold, dt, u);
-        truth(xs, u, pw_next, tp, h4, &f4, acc);
+        truth(xs, u, pw_next, tp, tau_scale, h4, &f4, acc);
 
         /* errors on the logged grid (every log_every steps) after the settling time */
         if (k % log_every == 0 && (double)k * dt >= settle) {
@@ -281,13 +289,13 @@ int main(int argc, char **argv)
     if (!stopped)
         printf("status: ok\n");
     printf("tracking error after t = %g s (%ld samples):\n", settle, n_err);
-    printf("  %-10s %12s %12s | %12s %12s | rel. diff (RMS)\n", "", "RMS (C)", "max (C)", "RMS (Python)",
+    printf("  %-12s %12s %12s | %12s %12s | rel. diff (RMS)\n", "", "RMS (C)", "max (C)", "RMS (Python)",
            "max (Python)");
     for (i = 0; i < 5; i++) {
         double rms = n_err ? sqrt(sum2[i] / n_err) : 0.0;
         char label[16];
         sprintf(label, "%s [%s]", NAMES[i], UNITS[i]);
-        printf("  %-10s %12.4e %12.4e | %12.4e %12.4e | %.2e\n", label, rms, emax[i], py_err[2 * i],
+        printf("  %-12s %12.4e %12.4e | %12.4e %12.4e | %.2e\n", label, rms, emax[i], py_err[2 * i],
                py_err[2 * i + 1], fabs(rms - py_err[2 * i]) / fabs(py_err[2 * i]));
     }
     for (i = 0; i < N_X; i++)

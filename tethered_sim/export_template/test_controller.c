@@ -407,8 +407,11 @@ static void expect(scenario *sc, int want, const char *what)
     got = tc_step(&sc->s, &sc->p, sc->dt, &sc->w, sc->platform, sc->yd, &o);
     tc_state_vector(&sc->s, after_v);
     sprintf(line, "%-44s -> %2d %s", what, got, got == want ? "" : tc_status_string(got));
-    check(got == want && o.status == want && outputs_finite(&o)
-          && memcmp(before, after_v, sizeof before) == 0 && steps == sc->s.steps, line);
+    if (want == TC_OK)      /* a valid step advances the state */
+        check(got == want && o.status == want && outputs_finite(&o) && steps + 1 == sc->s.steps, line);
+    else                    /* a refused step leaves it untouched */
+        check(got == want && o.status == want && outputs_finite(&o)
+              && memcmp(before, after_v, sizeof before) == 0 && steps == sc->s.steps, line);
 }
 
 static void test_degenerate(const tc_data *d, const tc_params *p0)
