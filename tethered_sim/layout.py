@@ -49,18 +49,6 @@ def pack_platform(R_C, v, w) -> np.ndarray:
     return np.concatenate([np.ravel(R_C), np.ravel(v), np.ravel(w)]).astype(float)
 
 
-def platform_rows(sample) -> np.ndarray:
-    """(N, 33) platform vectors from a PlatformSample (arrays over N times)."""
-    n = len(sample.t)
-    return np.hstack([sample.R.reshape(n, 9), sample.v.reshape(n, 12), sample.w.reshape(n, 12)])
-
-
 def pack_yd(q_derivs, f_L_derivs, psi_derivs) -> np.ndarray:
     """q_derivs (3,5), f_L_derivs (3,), psi_derivs (3,) -> (21,)."""
     return np.concatenate([np.ravel(q_derivs), np.ravel(f_L_derivs), np.ravel(psi_derivs)]).astype(float)
-
-
-def yd_rows(sample) -> np.ndarray:
-    """(N, 21) desired-output vectors from a DesiredSample."""
-    n = len(sample.t)
-    return np.hstack([sample.q.reshape(n, 15), sample.f_L.reshape(n, 3), sample.psi.reshape(n, 3)])

@@ -23,28 +23,26 @@ def quat_to_R(q) -> np.ndarray:
 
 
 def R_to_quat(R) -> np.ndarray:
-    """Scalar-first unit quaternion(s) with w >= 0 of rotation matrix(es) R (..., 3, 3) (Shepperd)."""
+    """Scalar-first unit quaternion(s) with w >= 0 of rotation matrix(es) R (..., 3, 3).
+
+    Shepperd's method, vectorized: for each matrix the largest of (w, x, y, z) is computed
+    from the diagonal and the others from the off-diagonal sums and differences.
+    """
     R = np.asarray(R, dtype=float)
-    flat = R.reshape(-1, 3, 3)
-    out = np.empty((flat.shape[0], 4))
-    for k, M in enumerate(flat):
-        tr = M[0, 0] + M[1, 1] + M[2, 2]
-        i = int(np.argmax([tr, M[0, 0], M[1, 1], M[2, 2]]))
-        if i == 0:
-            s = 2 * np.sqrt(1 + tr)
-            q = [s / 4, (M[2, 1] - M[1, 2]) / s, (M[0, 2] - M[2, 0]) / s, (M[1, 0] - M[0, 1]) / s]
-        elif i == 1:
-            s = 2 * np.sqrt(1 + M[0, 0] - M[1, 1] - M[2, 2])
-            q = [(M[2, 1] - M[1, 2]) / s, s / 4, (M[0, 1] + M[1, 0]) / s, (M[0, 2] + M[2, 0]) / s]
-        elif i == 2:
-            s = 2 * np.sqrt(1 - M[0, 0] + M[1, 1] - M[2, 2])
-            q = [(M[0, 2] - M[2, 0]) / s, (M[0, 1] + M[1, 0]) / s, s / 4, (M[1, 2] + M[2, 1]) / s]
-        else:
-            s = 2 * np.sqrt(1 - M[0, 0] - M[1, 1] + M[2, 2])
-            q = [(M[1, 0] - M[0, 1]) / s, (M[0, 2] + M[2, 0]) / s, (M[1, 2] + M[2, 1]) / s, s / 4]
-        q = np.asarray(q)
-        out[k] = q if q[0] >= 0 else -q
-    return out.reshape(R.shape[:-2] + (4,))
+    M = R.reshape(-1, 3, 3)
+    m00, m11, m22 = M[:, 0, 0], M[:, 1, 1], M[:, 2, 2]
+    cand = np.stack([1 + m00 + m11 + m22, 1 + m00 - m11 - m22, 1 - m00 + m11 - m22, 1 - m00 - m11 + m22], 1)
+    which = np.argmax(cand, axis=1)
+    s = 2 * np.sqrt(np.maximum(cand[np.arange(len(M)), which], 1e-300))
+    d21, d02, d10 = M[:, 2, 1] - M[:, 1, 2], M[:, 0, 2] - M[:, 2, 0], M[:, 1, 0] - M[:, 0, 1]
+    s01, s02, s12 = M[:, 0, 1] + M[:, 1, 0], M[:, 0, 2] + M[:, 2, 0], M[:, 1, 2] + M[:, 2, 1]
+    q = np.select([which[:, None] == k for k in range(4)], [
+        np.stack([s / 4, d21 / s, d02 / s, d10 / s], 1),
+        np.stack([d21 / s, s / 4, s01 / s, s02 / s], 1),
+        np.stack([d02 / s, s01 / s, s / 4, s12 / s], 1),
+        np.stack([d10 / s, s02 / s, s12 / s, s / 4], 1)])
+    q = np.where(q[:, :1] < 0, -q, q)
+    return q.reshape(R.shape[:-2] + (4,))
 
 
 def rot_zyx(yaw, pitch, roll) -> np.ndarray:

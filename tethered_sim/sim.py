@@ -64,11 +64,17 @@ def exo_rows(t: np.ndarray, platform, trajectory):
     """(N, 75) step inputs at times t (platform, its world motion, true R_C and w_C, y_d)."""
     ps = platform.sample(t)
     ds = trajectory.sample(t, ps)
-    plat = layout.platform_rows(ps)
     n = len(t)
-    rows = np.hstack([plat, ps.p, ps.p_dot, ps.p_ddot, ps.R.reshape(n, 9), ps.w[:, 0, :],
-                      layout.yd_rows(ds)])
-    return np.ascontiguousarray(rows), ps, ds
+    rows = np.empty((n, N_EXO))
+    rows[:, 0:9] = ps.R.reshape(n, 9)                 # the controller's platform (33) ...
+    rows[:, 9:21] = ps.v.reshape(n, 12)
+    rows[:, 21:33] = ps.w.reshape(n, 12)
+    rows[:, 33:36], rows[:, 36:39], rows[:, 39:42] = ps.p, ps.p_dot, ps.p_ddot
+    rows[:, 42:51] = rows[:, 0:9]                     # ... and the true R_C, w_C for the truth
+    rows[:, 51:54] = ps.w[:, 0, :]
+    rows[:, 54:69] = ds.q.reshape(n, 15)
+    rows[:, 69:72], rows[:, 72:75] = ds.f_L, ds.psi
+    return rows, ps, ds
 
 
 def truncate_platform(rows: np.ndarray, known: int, columns: int = N_EXO) -> np.ndarray:
@@ -83,9 +89,16 @@ def truncate_platform(rows: np.ndarray, known: int, columns: int = N_EXO) -> np.
 def check_plan(yd: np.ndarray, plat: np.ndarray, t: np.ndarray, params: Params, limits: dict) -> np.ndarray:
     """Flatness check of the desired trajectory; returns the nominal inputs (N, 5) or raises InputError."""
     n = len(t)
-    f = function("flatness").map(n)
-    x_bar, u, _ = (np.asarray(a) for a in f(yd.T, plat.T, np.tile(params.vector()[:, None], (1, n))))
-    x_bar, u = x_bar.T, u.T
+    f = FastCall("flatness")                       # one fast call per checked instant
+    f.inp[2][:] = params.vector()
+    x_bar, u = np.empty((n, 22)), np.empty((n, 5))
+    y_in, p_in, x_out, u_out = f.inp[0], f.inp[1], f.out[0], f.out[1]
+    for k in range(n):
+        y_in[:] = yd[k]
+        p_in[:] = plat[k]
+        f.eval()
+        x_bar[k] = x_out
+        u[k] = u_out
     checks = [
         (~np.isfinite(u).all(axis=1) | ~np.isfinite(x_bar).all(axis=1), "the flat map is undefined"),
         (yd[:, 0] <= 0, "desired link length l <= 0"),
