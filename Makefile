@@ -5,7 +5,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 export PYTHONHASHSEED := 0
 
-.PHONY: all venv generate build check-generated test test-fast sim figures check-paper bench clean
+.PHONY: all venv generate build check-generated test test-fast sim figures check-paper bench export clean
 
 all: build
 
@@ -54,6 +54,10 @@ check-paper: build
 ## bench: performance figures (printed and written to bench.json)
 bench: build
 	$(PY) bench/bench.py
+
+## export: the controller as a self-contained C99 library in export/ (then: make -C export test)
+export: build
+	$(VENV)/bin/tethered-sim export --out export
 
 clean:
 	rm -rf build results figures paper .pytest_cache

@@ -225,42 +225,46 @@ def _figure(rows, cols=1, height=1.8, width=9.0):
     return fig, fig.subplots(rows, cols, sharex=True, squeeze=False)
 
 
-def plot_tracking(runs: dict, path: Path) -> None:
-    """Fig. 3a: tracking error of each output for each case."""
-    names = [("l", "m"), ("phi", "rad"), ("delta", "rad"), ("f_L", "N"), ("psi", "rad")]
-    fig, axes = _figure(len(names))
-    for ax, (y, unit) in zip(axes[:, 0], names):
-        for name, run in runs.items():
-            log = run["log"]
-            err = log[:, col(y + "_d")] - log[:, col(y)]
-            if y in ("phi", "delta", "psi"):
-                err = _wrap(err)
-            ax.plot(log[:, col("t")], err, lw=0.8, label=name)
-        ax.set_yscale("symlog", linthresh=1e-4)
-        ax.set_ylabel(f"{y}_d - {y} [{unit}]")
-        ax.grid(alpha=0.3)
-    axes[0, 0].legend(ncol=5, fontsize=7)
-    axes[0, 0].set_title("Fig. 3a: output tracking errors per case (symmetric log scale)")
+FIGURE_RUNS = ("a", "b", "b_mass_exact", "c", "d", "e", "f_high", "f_low")   # one line each in Fig. 3a/b
+
+
+def _plot_abs_errors(runs: dict, rows, error, title: str, path: Path) -> None:
+    """Rows of |error| on a log scale, one line per run of FIGURE_RUNS."""
+    fig, axes = _figure(len(rows))
+    for ax, (y, unit, label) in zip(axes[:, 0], rows):
+        for name in FIGURE_RUNS:
+            if name not in runs:
+                continue
+            log = runs[name]["log"]
+            ax.semilogy(log[:, col("t")], np.maximum(np.abs(error(log, y)), 1e-10), lw=0.7, label=name)
+        ax.set_ylabel(f"{label} [{unit}]")
+        ax.set_ylim(1e-9, None)
+        ax.grid(alpha=0.3, which="both")
+    axes[0, 0].legend(ncol=4, fontsize=7)
+    axes[0, 0].set_title(title)
     axes[-1, 0].set_xlabel("t [s]")
     fig.savefig(path)
+
+
+def _tracking_error(log, y):
+    err = log[:, col(y + "_d")] - log[:, col(y)]
+    return _wrap(err) if y in ("phi", "delta", "psi") else err
+
+
+def plot_tracking(runs: dict, path: Path) -> None:
+    """Fig. 3a: tracking error of each output for each case."""
+    rows = [("l", "m", "|l_d - l|"), ("phi", "rad", "|phi_d - phi|"), ("delta", "rad", "|delta_d - delta|"),
+            ("f_L", "N", "|f_L,d - f_L|"), ("psi", "rad", "|psi_d - psi|")]
+    _plot_abs_errors(runs, rows, _tracking_error, "Fig. 3a: output tracking errors per case", path)
 
 
 def plot_estimation(runs: dict, path: Path) -> None:
     """Fig. 3b: observer estimation errors per case."""
-    names = [("l", "m"), ("phi", "rad"), ("delta", "rad"), ("l_dot", "m/s"), ("phi_dot", "rad/s"),
-             ("delta_dot", "rad/s"), ("f_L", "N")]
-    fig, axes = _figure(len(names))
-    for ax, (y, unit) in zip(axes[:, 0], names):
-        for name, run in runs.items():
-            log = run["log"]
-            ax.plot(log[:, col("t")], log[:, col(y + "_hat")] - log[:, col(y)], lw=0.8, label=name)
-        ax.set_yscale("symlog", linthresh=1e-4)
-        ax.set_ylabel(f"{y} est. err. [{unit}]")
-        ax.grid(alpha=0.3)
-    axes[0, 0].legend(ncol=5, fontsize=7)
-    axes[0, 0].set_title("Fig. 3b: estimation errors (estimate - truth) per case; f_L estimate is w_8")
-    axes[-1, 0].set_xlabel("t [s]")
-    fig.savefig(path)
+    rows = [(y, u, f"|{y} est. err.|") for y, u in (("l", "m"), ("phi", "rad"), ("delta", "rad"),
+                                                    ("l_dot", "m/s"), ("phi_dot", "rad/s"),
+                                                    ("delta_dot", "rad/s"), ("f_L", "N"))]
+    _plot_abs_errors(runs, rows, lambda log, y: log[:, col(y + "_hat")] - log[:, col(y)],
+                     "Fig. 3b: estimation errors |estimate - truth| per case (f_L estimate: w_8)", path)
 
 
 def plot_case_d_3d(run: dict, path: Path) -> None:
