@@ -10,6 +10,8 @@ Layouts (tethered_sim/sim.py mirrors them):
            u_hold: continuous: the input applied at the last step; sampled: what the controller
            holds (decoupling law: u_bar; baseline: u). meas: the held measurements (sampled).
            q_att: attitude filter state (quaternion), used when par[44] > 0.
+  The observer (W_R, sigma) and the law read the controller's copy of the platform (w_1, exo 0:33);
+  the truth reads the exact platform (exo 33:54).
   exo (75) per time: platform as the controller knows it (33) | p_C, p_C_dot, p_C_ddot (9, world) |
            true R_C (9) | true w_C (3) | y_d (21)
   noise (12): additive sensor errors (bias + noise) of l, phi, delta, acc (3), gyro (3), mag (3)
@@ -154,7 +156,7 @@ def _build_kind(fn, K) -> list[ca.Function]:
 
     def estimate(meas, q_filter):
         """W_R, w_8 from the sensors; the attitude used (filtered when k_att > 0); the x_bar fed back."""
-        R_meas, w8, s1h = fn["attitude"](E["R_C"], meas[1:3], meas[3:6], meas[9:12],
+        R_meas, w8, s1h = fn["attitude"](E["plat"][0:9], meas[1:3], meas[3:6], meas[9:12],
                                          K.thrust_for_attitude(comp, u_hold), P["nom"][0], P["h_W"])
         use_filter = P["k_att"] > 0
         R_hat = ca.if_else(use_filter, quat_R(q_filter), R_meas)

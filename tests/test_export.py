@@ -77,11 +77,11 @@ def test_export_is_self_contained(exported):
         assert copy.read_bytes() == (GENERATED / f"{module}.c").read_bytes()      # verbatim copies
         assert summary["source_sha256"][f"generated/{module}.c"] == ex._sha256(copy)
         assert f'#include "generated/{module}.c"' in (exported / f"tcg_{module}.c").read_text()
-    for name in ("tethered_controller.h", "tethered_controller.c", "tc_generated.h", "main.c",
+    for name in ("README.md", "tethered_controller.h", "tethered_controller.c", "tc_generated.h", "main.c",
                  "test_controller.c", "Makefile", "CMakeLists.txt", "data/reference.bin", "data/task.bin"):
         assert (exported / name).is_file(), name
     for f in exported.rglob("*"):
-        if f.is_file() and f.suffix in (".c", ".h", ".txt", "") and f.parent.name != "data":
+        if f.is_file() and f.suffix in (".c", ".h", ".txt", ".md", "") and f.parent.name != "data":
             assert "@@" not in f.read_text(), f"unfilled template placeholder in {f.name}"
     # every exported generated function of the library, and the work sizes of the header
     header = (exported / "tethered_controller.h").read_text()
@@ -165,6 +165,26 @@ def test_example_reproduces_the_python_run(built):
         assert mx == pytest.approx(py[name]["max_abs"], rel=1e-9), name
     diff, steps = got["x_final_diff"]
     assert steps == 60000 and 0 <= diff < 1e-9
+    recorded = json.loads((built / ex.MARKER).read_text())["python_metrics"]["errors"]
+    assert recorded == py                       # the export's own run is the simulator's
+
+
+def test_example_stops_where_the_python_run_stops(built, tmp_path):
+    """Case b in sampled mode goes slack at 0.085 s in Python; the export warns and the C example
+    (the same binary: the parameters come with the data) stops at the same step."""
+    out = tmp_path / "b"
+    r = _export("--out", str(out), "--case", "b", "--points", "20")
+    assert r.returncode == 0, r.stderr
+    assert "stopped early" in r.stderr
+    r = subprocess.run([str(built / "build" / "tc_example"), str(out / "data" / "task.bin")],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 1 and "slack link" in r.stdout, r.stdout
+    got = _results(r.stdout)
+    stopped, stop_step = got["python_stop"]
+    assert stopped == 1 and got["x_final_diff"] == (0.0, stop_step) and stop_step == 85
+    r = subprocess.run([str(built / "build" / "test_controller"), "--bench-steps", "0",
+                        str(out / "data" / "reference.bin")], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stdout
 
 
 def test_valgrind_memcheck(built):

@@ -1,6 +1,7 @@
 """Monte Carlo sweeps: reproducibility run by run, failures as rows, worker death, Ctrl-C, Dask, sweep files."""
 
 import csv
+import faulthandler
 import json
 import math
 import multiprocessing
@@ -248,6 +249,7 @@ def test_worker_dying_twice_is_a_crashed_row(tmp_path, monkeypatch):
 
     def simulate(cfg):
         if cfg["sim"]["seed"] == crash_seed:
+            faulthandler.disable()         # pytest's handler would print the worker's stack
             os.kill(os.getpid(), signal.SIGSEGV)
         return real(cfg)
 

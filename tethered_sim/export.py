@@ -17,15 +17,16 @@ DIR gets (see the README section "Standalone C controller"):
 
 The Python side runs the configured task once in sampled mode (the chunked generated step, as
 ``tethered_sim.sim`` does) and records every step's controller state; the reference vectors and
-the example's input rows come from that run. Nothing here imports SymPy: the committed generated
-C is reused, never regenerated.
+the example's input rows come from that run (if it stops early, e.g. on a slack link, up to
+there, with a warning). Only the paper's law with W_R used directly is exported: configurations
+with ``controller.kind = "baseline"``, an attitude filter or state feedback are refused. Nothing
+here imports SymPy: the committed generated C is reused, never regenerated.
 """
 from __future__ import annotations
 
 import datetime
 import hashlib
 import json
-import os
 import re
 import shutil
 import struct
@@ -132,7 +133,8 @@ class Recorded:
     x: np.ndarray        # (n_steps + 1, 13) truth state at t_k
     c: np.ndarray        # (n_steps + 1, 32) controller state at t_k (before step k)
     logs: np.ndarray     # (n_steps, 34) step logs
-    status: str
+    status: str          # "ok" or why and when the run stopped (tethered_sim.sim wording)
+    stop_step: int       # n_steps, or the step at which it stopped
     metrics: dict
 
 
@@ -176,11 +178,12 @@ def record_run(cfg: dict) -> Recorded:
             break
     status = "ok" if not stop_code else sim._status(stop_code, diags[stop_step], p.t[stop_step])
     log_every = int(cfg["sim"]["log_every"]) or max(1, int(round(0.01 / p.dt)))
-    rows = np.arange(0, stop_step, log_every)
+    last = stop_step + 1 if stop_code and np.isfinite(logs[stop_step]).all() else stop_step   # as run_simulation
+    rows = np.arange(0, last, log_every)
     log = sim.assemble_log(p.t[rows], logs[rows], p.E_int[rows])
     m = compute_metrics(log, settle_time=cfg["metrics"]["settle_time"],
                         observer_tolerance=cfg["metrics"]["observer_tolerance"])
-    return Recorded(p, X[:n_steps + 1], C[:n_steps + 1], logs[:n_steps], status, m)
+    return Recorded(p, X[:n_steps + 1], C[:n_steps + 1], logs[:n_steps], status, stop_step, m)
 
 
 # --------------------------------------------------------------------------------------------
@@ -239,7 +242,7 @@ def reference_step(state: np.ndarray, meas: np.ndarray, plat: np.ndarray, yd: np
 # Data: the reference vectors and the example's inputs.
 # --------------------------------------------------------------------------------------------
 
-def _function_inputs(rec: Recorded, k: int, cfg: dict) -> dict:
+def _function_inputs(rec: Recorded, k: int) -> dict:
     """Inputs of every reference function at step k of the recorded run (a controller update)."""
     p = rec.p
     par = p.par
@@ -265,7 +268,11 @@ def _function_inputs(rec: Recorded, k: int, cfg: dict) -> dict:
 
 
 def reference_points(rec: Recorded, n: int) -> np.ndarray:
-    upd = np.flatnonzero(rec.p.flags[:rec.p.n_steps, 0] > 0.5)
+    """~n controller updates spread evenly over the run (before the step it stopped at, if any)."""
+    n_c = int(round(rec.p.T_c / rec.p.dt))
+    upd = np.flatnonzero(rec.p.flags[:max(0, rec.stop_step - n_c + 1), 0] > 0.5)   # the whole period ran
+    if upd.size == 0:
+        raise ExportError(f"the reference run stopped before its first controller update ({rec.status})")
     pick = np.unique(np.round(np.linspace(0, upd.size - 1, min(n, upd.size))).astype(int))
     return upd[pick]
 
@@ -288,7 +295,7 @@ def reference_blocks(rec: Recorded, cfg: dict, points: int) -> dict:
     ins = {name: [] for name in REFERENCE_FUNCTIONS}
     step_in, step_after, step_out = [], [], []
     for k in ks:
-        for name, args in _function_inputs(rec, int(k), cfg).items():
+        for name, args in _function_inputs(rec, int(k)).items():
             ins[name].append([np.asarray(a, dtype=float).ravel() for a in args])
         c_now, c_next, exo = rec.c[k], rec.c[k + 1], p.E_int[k]
         meas = c_next[20:32]
@@ -308,8 +315,11 @@ def reference_blocks(rec: Recorded, cfg: dict, points: int) -> dict:
     blocks["step:after"] = np.array(step_after)    # state after the step (N_STATE_VECTOR)
     blocks["step:out"] = np.array(step_out)        # tc_output (N_OUTPUT_VECTOR)
     blocks["step:k"] = ks.astype(float)
-    # the simulator's own controller state after each of these steps (comp, z_hat, s_int, u_bar)
-    blocks["sim:after"] = rec.c[ks + 1][:, 0:20]
+    # the simulator's own controller state one control period later (comp, z_hat, s_int, u_bar):
+    # the simulator's attitude reconstruction, observer and law all read the controller's copy
+    # of the platform (exo 0:33), as tc_step does
+    n_c = int(round(p.T_c / p.dt))
+    blocks["sim:after"] = rec.c[ks + n_c][:, 0:20]
     return blocks
 
 
@@ -336,7 +346,9 @@ def task_blocks(rec: Recorded, cfg: dict) -> dict:
         "exo": np.hstack([E[:, 0:42], E[:, 54:75]]),        # platform (33) | p_C, p_C_dot, p_C_ddot | yd
         "exo_half": H[:, 33:42],                              # p_C, p_C_dot, p_C_ddot at t_k + dt/2
         "python_errors": np.array(err),
-        "python_x_final": rec.x[n],
+        # the truth state where the Python run ended (at the failing step if it stopped early)
+        "python_x_final": rec.x[rec.stop_step],
+        "python_stop": [0.0 if rec.status == "ok" else 1.0, rec.stop_step],
     }
     if not (np.array_equal(E[:, 42:51], E[:, 0:9]) and np.array_equal(E[:, 51:54], E[:, 21:24])):
         blocks["exo_frame"] = E[:, 42:54]     # true R_C, w_C (the controller's copy has errors)
@@ -470,6 +482,8 @@ def write_sources(out: Path, export_info: str) -> dict:
     values = {"EXPORT_INFO": export_info, "OPS_CONTROL": ops["control"], "OPS_ATTITUDE": ops["attitude"],
               "OPS_OBSERVER_RHS": ops["observer_rhs"], "OPS_HANDWRITTEN": HANDWRITTEN_OPS,
               "WORK_ARG": work[0], "WORK_RES": work[1], "WORK_IW": work[2], "WORK_W": work[3]}
+    generated_ops = sum(ops[name] * n for name, n in STEP_CALLS.items())
+    values.update(OPS_GENERATED=generated_ops, OPS_TOTAL=generated_ops + HANDWRITTEN_OPS)
     for src in sorted(TEMPLATE.iterdir()):
         if src.name.startswith(".") or src.name == "__pycache__" or not src.is_file():
             continue
@@ -477,7 +491,6 @@ def write_sources(out: Path, export_info: str) -> dict:
             (out / src.name[:-3]).write_text(_render(src.read_text(), values))
         else:
             shutil.copyfile(src, out / src.name)
-    generated_ops = sum(ops[name] * n for name, n in STEP_CALLS.items())
     return {"source_sha256": hashes, "work_sizes": dict(zip(("arg", "res", "iw", "w"), work)),
             "ops_per_step": {"generated": generated_ops, "handwritten": HANDWRITTEN_OPS,
                              "total": generated_ops + HANDWRITTEN_OPS,
@@ -533,8 +546,9 @@ def export(out_dir, cfg: dict, case: str = "a", points: int = DEFAULT_POINTS, pr
     say(f"reference run: {cfg['sim']['duration']:g} s, sampled at {cfg['sim']['control_rate']:g} Hz")
     rec = record_run(cfg)
     if rec.status != "ok":
-        raise ExportError(f"the reference run stopped early ({rec.status}); the export needs a complete run")
-    say(f"reference vectors: {min(points, rec.p.n_steps)} points")
+        say(f"warning: the reference run stopped early: {rec.status}; the reference vectors cover "
+            f"the run up to there and the example should stop at the same step")
+    say(f"reference vectors: {min(points, rec.stop_step)} points")
     ref = reference_blocks(rec, cfg, points)
     task = task_blocks(rec, cfg)
     stamp = manifest().get("stamp")
@@ -550,7 +564,7 @@ def export(out_dir, cfg: dict, case: str = "a", points: int = DEFAULT_POINTS, pr
         summary = {"tethered_sim_export": FORMAT_VERSION, "case": case,
                    "created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
                    "generated_stamp": stamp, **facts, "reference_points": int(ref["step:k"].size),
-                   "python_metrics": rec.metrics, "config": cfg}
+                   "python_status": rec.status, "python_metrics": rec.metrics, "config": cfg}
         (tmp / MARKER).write_text(json.dumps(summary, indent=2, sort_keys=True, default=float) + "\n")
         _replace_dir(tmp, out)
     except BaseException:

@@ -100,7 +100,7 @@ static void inputs_at(const double *comp, const double *u_bar, double tau, doubl
 int main(int argc, char **argv)
 {
     const char *path = argc > 1 ? argv[1] : "data/task.bin";
-    const double *run, *pv, *tp, *x0, *c0, *exo, *half, *frame, *err = NULL, *fresh = NULL, *py_err, *py_x;
+    const double *run, *pv, *tp, *x0, *c0, *exo, *half, *frame, *err = NULL, *fresh = NULL, *py_err, *py_x, *py_stop;
     tc_data d;
     tc_params p;
     tc_state s;
@@ -126,7 +126,8 @@ int main(int argc, char **argv)
     c0 = tc_data_get(&d, "c0", 1, -1, NULL, &c0_cols);
     py_err = tc_data_get(&d, "python_errors", 5, 2, NULL, NULL);
     py_x = tc_data_get(&d, "python_x_final", 1, N_X, NULL, NULL);
-    if (!run || !pv || !tp || !x0 || !c0 || c0_cols < 20 || !py_err || !py_x) {
+    py_stop = tc_data_get(&d, "python_stop", 1, 2, NULL, NULL);
+    if (!run || !pv || !tp || !x0 || !c0 || c0_cols < 20 || !py_err || !py_x || !py_stop) {
         fprintf(stderr, "%s: missing blocks\n", path);
         tc_data_free(&d);
         return 2;
@@ -177,6 +178,9 @@ int main(int argc, char **argv)
 
     printf("tethered controller example (C): %.6g s, tc_step at %.6g Hz, truth RK4 at %.6g s, %ld steps\n",
            n_steps * dt, 1.0 / T_c, dt, n_steps);
+    if (frame)
+        printf("note: with errors on the platform state w_1 the Python simulator reconstructs the attitude\n"
+               "      from the true R_C, tc_step from the measured one: the two runs differ\n");
     c_start = clock();
     for (k = 0; k < n_steps; k++) {
         const double *row = exo + 63 * k, *plat = row, *pw = row + 33, *yd = row + 42;
@@ -259,17 +263,32 @@ int main(int argc, char **argv)
             }
             n_err++;
         }
+        /* the simulator's stop conditions at this step (tc_step reported w_8 and |s_1 x h|) */
         if (stop_on_slack && (f1 <= 0.0 || f2 <= 0.0 || f3 <= 0.0 || f4 <= 0.0)) {
             printf("status: stopped at t = %.3f s: slack link (f_L <= 0)\n", k * dt);
             stopped = 1;
             break;
         }
+        if (comp[0] <= 0.0 || q[0] < 1e-3 || cos(q[2]) < 1e-3) {
+            printf("status: stopped at t = %.3f s: thrust <= 0 or singular configuration\n", k * dt);
+            stopped = 1;
+            break;
+        }
 
         for (i = 0; i < N_X; i++)
-            x[i] = x[i] + dt / 6 * (h1[i] + 2 * h2[i] + 2 * h3[i] + h4[i]);
-        nq = sqrt(x[6] * x[6] + x[7] * x[7] + x[8] * x[8] + x[9] * x[9]);
+            xs[i] = x[i] + dt / 6 * (h1[i] + 2 * h2[i] + 2 * h3[i] + h4[i]);
+        nq = sqrt(xs[6] * xs[6] + xs[7] * xs[7] + xs[8] * xs[8] + xs[9] * xs[9]);
         for (i = 6; i < 10; i++)
-            x[i] = x[i] / nq;
+            xs[i] = xs[i] / nq;
+        for (i = 0; i < N_X; i++)
+            if (!isfinite(xs[i]))
+                stopped = 1;
+        if (stopped) {
+            printf("status: stopped at t = %.3f s: non-finite truth state\n", k * dt);
+            break;
+        }
+        for (i = 0; i < N_X; i++)
+            x[i] = xs[i];
         inputs_at(comp, u_hold, dt, u);          /* the compensator at the end of the step */
         comp[1] = comp[1] + dt * u_hold[0];
         comp[3] = comp[3] + dt * u_hold[4];
@@ -277,17 +296,13 @@ int main(int argc, char **argv)
         comp[2] = u[4];
         for (i = 0; i < 3; i++)
             tau_prev[i] = u_hold[1 + i];
-        for (i = 0; i < N_X; i++)
-            if (!isfinite(x[i])) {
-                printf("status: stopped at t = %.3f s: non-finite truth state\n", k * dt);
-                stopped = 1;
-                k = n_steps;
-                break;
-            }
     }
     c_total = clock() - c_start;
     if (!stopped)
         printf("status: ok\n");
+    if (py_stop[0] != 0.0)
+        printf("the Python run stopped at step %ld (t = %.3f s), this run at step %ld\n", (long)py_stop[1],
+               py_stop[1] * dt, k);
     printf("tracking error after t = %g s (%ld samples):\n", settle, n_err);
     printf("  %-12s %12s %12s | %12s %12s | rel. diff (RMS)\n", "", "RMS (C)", "max (C)", "RMS (Python)",
            "max (Python)");
@@ -298,17 +313,18 @@ int main(int argc, char **argv)
         printf("  %-12s %12.4e %12.4e | %12.4e %12.4e | %.2e\n", label, rms, emax[i], py_err[2 * i],
                py_err[2 * i + 1], fabs(rms - py_err[2 * i]) / fabs(py_err[2 * i]));
     }
+    /* the truth state where the run ended (step n_steps, or the failing step) vs the Python run's */
     for (i = 0; i < N_X; i++)
-        if (fabs(x[i] - py_x[i]) > xdiff)
+        if (!(fabs(x[i] - py_x[i]) <= xdiff))
             xdiff = fabs(x[i] - py_x[i]);
-    if (!stopped)
-        printf("final truth state vs the Python run: max |x_C - x_Python| = %.3e\n", xdiff);
+    printf("truth state at the end (step %ld) vs the Python run: max |x_C - x_Python| = %.3e\n", k, xdiff);
     printf("loop CPU time %.3f s (%ld controller steps, plus the truth integration)\n",
            (double)c_total / CLOCKS_PER_SEC, s.steps);
     /* machine-readable lines (tests/test_export.py) */
     for (i = 0; i < 5; i++)
         printf("result %s %.17g %.17g\n", NAMES[i], n_err ? sqrt(sum2[i] / n_err) : 0.0, emax[i]);
-    printf("result x_final_diff %.17g %ld\n", stopped ? -1.0 : xdiff, k);
+    printf("result x_final_diff %.17g %ld\n", xdiff, k);
+    printf("result python_stop %.17g %ld\n", py_stop[0], (long)py_stop[1]);
     tc_data_free(&d);
     return stopped ? 1 : 0;
 }

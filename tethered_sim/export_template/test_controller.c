@@ -263,8 +263,8 @@ static void test_step(const tc_data *d, tc_params *p)
     in = tc_data_get(d, "step:in", -1, STEP_IN, &n, NULL);
     after = tc_data_get(d, "step:after", n, TC_STATE_VECTOR, NULL, NULL);
     want = tc_data_get(d, "step:out", n, TC_OUTPUT_VECTOR, NULL, NULL);
-    sim = tc_data_get(d, "sim:after", n, 20, NULL, NULL);
-    if (!in || !after || !want || !sim) {
+    sim = tc_data_get(d, "sim:after", n, 20, NULL, NULL);   /* absent with w_1 errors */
+    if (!in || !after || !want) {
         check(0, "reference blocks step:* present");
         return;
     }
@@ -292,15 +292,20 @@ static void test_step(const tc_data *d, tc_params *p)
         worst_state = r > worst_state ? r : worst_state;
         r = max_rel(ov, want + k * TC_OUTPUT_VECTOR, TC_OUTPUT_VECTOR, NULL);
         worst_out = r > worst_out ? r : worst_out;
-        r = max_rel(sv, sim + k * 20, 20, NULL);      /* comp, z_hat, s_int, u_bar */
-        worst_sim = r > worst_sim ? r : worst_sim;
+        if (sim) {                                    /* comp, z_hat, s_int, u_bar */
+            r = max_rel(sv, sim + k * 20, 20, NULL);
+            worst_sim = r > worst_sim ? r : worst_sim;
+        }
         tc_output_at(&o, pt.dt, &f_end, &tw_end);      /* the parabola ends at the new compensator */
         r = fabs(f_end - s.comp[0]) / fabs(s.comp[0]) + fabs(tw_end - s.comp[2]) / fabs(s.comp[2]);
         worst_ramp = r > worst_ramp ? r : worst_ramp;
     }
     report("state after the step (comp, z_hat, s_int, u_bar, tau_R)", n, worst_state);
     report("outputs (inputs, ramps, xi, estimates, W_R, w_8, psi)", n, worst_out);
-    report("state vs the simulator's sampled-mode step", n, worst_sim);
+    if (sim)
+        report("state vs the simulator's state a period later", n, worst_sim);
+    else
+        printf("  state vs the simulator: skipped (w_1 errors: its attitude reconstruction reads the true R_C)\n");
     report("tc_output_at(dt) = the compensator after the step", n, worst_ramp);
 }
 
