@@ -237,9 +237,11 @@ class DaskEngine:
         dask, distributed = _dask()
         if self.scheduler is None:
             with dask.config.set({"distributed.scheduler.allowed-failures": MAX_ATTEMPTS - 1}):
+                # loopback only; no dashboard (the scheduler's plain HTTP routes on a free loopback port)
                 self.cluster = distributed.LocalCluster(
                     n_workers=self.workers, threads_per_worker=1, processes=True,
-                    host="127.0.0.1", dashboard_address=None, worker_dashboard_address=None)
+                    host="127.0.0.1", dashboard_address=None, worker_dashboard_address=None,
+                    scheduler_kwargs={"dashboard_address": "127.0.0.1:0"})
             self.client = distributed.Client(self.cluster)
         else:
             try:

@@ -40,6 +40,7 @@ histograms.png, scatter.png.  See README, section "Monte Carlo sweeps".
 from __future__ import annotations
 
 import argparse
+import copy
 import csv
 import io
 import math
@@ -119,7 +120,7 @@ class Vary:
             return float(math.exp(rng.uniform(math.log(p["low"]), math.log(p["high"]))))
         values = p["values"]
         k = int(rng.choice(len(values), p=p.get("weights"))) if "weights" in p else int(rng.integers(len(values)))
-        return values[k]
+        return copy.deepcopy(values[k])
 
     def representatives(self) -> list:
         """Values checked against the configuration schema before any run."""
@@ -496,12 +497,25 @@ def run_campaign(spec: SweepSpec, runs: int, workers: int = 1, seed: int | None 
 # Summary.
 # --------------------------------------------------------------------------
 
+def _finite(v) -> bool:
+    return _is_number(v) and math.isfinite(v)
+
+
+def _json_safe(v):
+    """Non-finite numbers (JSON cannot hold them) as None."""
+    if isinstance(v, float) and not math.isfinite(v):
+        return None
+    if isinstance(v, list):
+        return [_json_safe(x) for x in v]
+    return v
+
+
 def _entry(c: Campaign, row: dict, metric: str | None = None) -> dict:
     e = {"index": row["index"], "seed": row["seed"], "status": row["status"],
-         "values": {k: row[k] for k in (v.label for v in c.spec.varies)},
+         "values": {k: _json_safe(row[k]) for k in (v.label for v in c.spec.varies)},
          "command": rerun_command(c.tasks[row["index"]])}
     if metric is not None:
-        e[metric] = row.get(metric)
+        e[metric] = _json_safe(row.get(metric))
     return e
 
 
@@ -515,14 +529,14 @@ def summarize(c: Campaign) -> dict:
         counts[cat] = counts.get(cat, 0) + 1
     pct = {}
     for m in SUMMARY_METRICS:
-        vals = np.array([r[m] for r in ok if r.get(m) is not None], dtype=float)
+        vals = np.array([r[m] for r in ok if _finite(r.get(m))], dtype=float)
         if vals.size:
             p5, p50, p95 = (float(x) for x in np.percentile(vals, [5, 50, 95]))
             pct[m] = {"p5": p5, "p50": p50, "p95": p95, "n": int(vals.size)}
         else:
             pct[m] = {"p5": None, "p50": None, "p95": None, "n": 0}
     by = c.spec.worst_by
-    ranked = sorted((r for r in ok if r.get(by) is not None), key=lambda r: (-r[by], r["index"]))
+    ranked = sorted((r for r in ok if _finite(r.get(by))), key=lambda r: (-r[by], r["index"]))
     return {
         "case": c.spec.case,
         "campaign_seed": c.seed,
@@ -660,6 +674,7 @@ def make_plots(c: Campaign, out: Path) -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import MaxNLocator
 
     ok = [r for r in c.rows if r["status"] == "ok"]
     metrics = [m for m in SUMMARY_METRICS if m != "loop_time" and not m.endswith("_max")]
@@ -667,7 +682,7 @@ def make_plots(c: Campaign, out: Path) -> None:
     nrow = -(-len(metrics) // ncol)
     fig, axes = plt.subplots(nrow, ncol, figsize=(4 * ncol, 2.8 * nrow), squeeze=False)
     for ax, m in zip(axes.flat, metrics):
-        vals = np.array([r[m] for r in ok if r.get(m) is not None], dtype=float)
+        vals = np.array([r[m] for r in ok if _finite(r.get(m))], dtype=float)
         if vals.size:
             ax.hist(vals, bins=min(50, max(5, int(np.sqrt(vals.size)) * 2)), color="tab:blue", alpha=0.8)
         else:
@@ -695,7 +710,7 @@ def make_plots(c: Campaign, out: Path) -> None:
         bad = [pos(r[label]) for r in c.rows if r["status"] != "ok"]
         for j, m in enumerate(outputs):
             ax = axes[i, j]
-            pts = [(pos(r[label]), r[m]) for r in ok if r.get(m) is not None]
+            pts = [(pos(r[label]), r[m]) for r in ok if _finite(r.get(m))]
             if pts:
                 x, y = zip(*pts)
                 ax.scatter(x, y, s=6, alpha=0.6)
@@ -703,14 +718,15 @@ def make_plots(c: Campaign, out: Path) -> None:
                 ax.plot(bad, [0.0] * len(bad), "|", color="red", ms=10, transform=ax.get_xaxis_transform())
             if cats is not None:
                 ax.set_xticks(range(len(cats)))
-                ax.set_xticklabels(cats, fontsize=6, rotation=30)
+                ax.set_xticklabels(cats, fontsize=6, rotation=20)
+            else:
+                ax.xaxis.set_major_locator(MaxNLocator(4))
+                ax.ticklabel_format(axis="x", useOffset=False)
             ax.tick_params(labelsize=6)
-            if i == len(labels) - 1 or cats is not None:
-                ax.set_xlabel(label, fontsize=7)
-            if j == 0:
-                ax.set_ylabel(label, fontsize=7)
-            if i == 0:
-                ax.set_title(m, fontsize=8)
+            ax.set_xlabel(label, fontsize=7)
+            ax.set_ylabel(m, fontsize=7)
+    fig.suptitle("RMS tracking error after the settling time vs each varied value (red ticks: failed runs)",
+                 fontsize=10)
     fig.tight_layout()
     fig.savefig(out / "scatter.png", dpi=80)
     plt.close(fig)
@@ -777,6 +793,7 @@ def _progress(total: int):
     tqdm.monitor_interval = 0                 # no monitor thread (worker processes are forked)
     bar = tqdm(total=total, desc="sweep", unit="run", file=sys.stderr, dynamic_ncols=True)
     failures = [0]
+    bar.set_postfix(failed=0, refresh=False)
 
     def on_row(row: dict) -> None:
         if row["status"] != "ok":
