@@ -417,6 +417,23 @@ def bench_make() -> dict:
     return {k: summary(v) for k, v in t.items()}
 
 
+# ---------------------------------------------------------------- 6. sweep throughput
+
+SWEEP_RUNS = 8
+
+
+def bench_sweep() -> dict:
+    """Section 6: runs per second of a campaign of SWEEP_RUNS default 60 s runs, local engine,
+    1 and 2 workers, continuous and sampled mode (one campaign each)."""
+    from tethered_sim.sweep import sweep_throughput
+    out = {}
+    for mode in ("continuous", "sampled"):
+        for workers in (1, 2):
+            log(f"sweep: {SWEEP_RUNS} runs, {mode}, {workers} worker(s)")
+            out[f"{mode}_{workers}"] = sweep_throughput(SWEEP_RUNS, workers, [f"sim.mode={mode}"])
+    return out
+
+
 # ---------------------------------------------------------------- 5. targets
 
 def targets(fig: dict) -> dict:
@@ -431,6 +448,9 @@ def targets(fig: dict) -> dict:
         "lambdify_over_raw_c": (ratio[lam], ">=", 300.0),
         "lambdify_over_fast_path": (us[lam]["median"] / us["compiled_fast_path"]["median"], ">=", 300.0),
         "python_loop_over_raw_c_loop": (fig["paper_task"]["python_loop_over_raw_c"], "<=", 1.5),
+        "end_to_end_over_raw_c_loop": (fig["paper_task"]["end_to_end_over_raw_c"], "<=", 1.5),
+        "campaign_1000_runs_s": (1000.0 / max(fig["sweep"]["continuous_2"], fig["sweep"]["sampled_2"]),
+                                 "<=", 60.0),
     }
     return {k: {"measured": m, "op": op, "limit": lim, "pass": bool(m <= lim if op == "<=" else m >= lim)}
             for k, (m, op, lim) in rows.items()}
@@ -504,6 +524,11 @@ def table(fig: dict) -> list:
     rows.append(_timing_row("make generate (python -m derivation.generate TMP)", mk["generate"]))
     rows.append(_timing_row("make build, from scratch (python -m tethered_sim._lib, empty folder)", mk["build"]))
 
+    rows.append(f"6. sweep throughput, runs per second ({SWEEP_RUNS} runs of the 60 s task, local engine)")
+    for k, v in fig["sweep"].items():
+        mode, workers = k.rsplit("_", 1)
+        rows.append(Row(f"{mode} mode, {workers} worker(s)", _num(v), "", "1"))
+
     rows.append("5. targets")
     names = {
         "make_generate_s": "make generate [s]",
@@ -513,6 +538,8 @@ def table(fig: dict) -> list:
         "lambdify_over_raw_c": "speed-up raw C over sympy.lambdify (a) [x]",
         "lambdify_over_fast_path": "speed-up fast path over sympy.lambdify (a) [x]",
         "python_loop_over_raw_c_loop": "paper task: Python loop / raw-C loop [x]",
+        "end_to_end_over_raw_c_loop": "paper task: end to end / raw-C loop [x]",
+        "campaign_1000_runs_s": f"1,000-run campaign, 2 workers [s] (from {SWEEP_RUNS} runs, best mode)",
     }
     for k, label in names.items():
         t = tg[k]
@@ -570,6 +597,7 @@ def main() -> int:
         fig["arithmetic_ops"] = op_counts()
         fig["paper_task"] = bench_task(cfg, p, loop_bin, lib, tmp)
     fig["make"] = bench_make()
+    fig["sweep"] = bench_sweep()
     fig["targets"] = targets(fig)
     fig["machine"]["load_average_end"] = load_average()
     fig["bench_wall_s"] = time.perf_counter() - t0

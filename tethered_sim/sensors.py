@@ -39,11 +39,12 @@ def perturbations(cfg_sensors: dict, n_steps: int, dt: float, seed: int):
     for idx, (name, n, first) in enumerate(SENSORS):
         spec = cfg_sensors[name]
         f = sample_steps(float(spec["rate"]), n_steps, dt)
-        rng = np.random.default_rng([int(seed), idx])
-        n_samples = int(f.sum())
-        draws = float(spec["noise_std"]) * rng.standard_normal((n_samples, n))
-        held = draws[np.cumsum(f) - 1]                       # zero-order hold between samples
-        errors[:, first:first + n] = held + np.asarray(spec["bias"], dtype=float)
+        std = float(spec["noise_std"])
+        if std > 0:                                          # noise-free channels draw nothing
+            rng = np.random.default_rng([int(seed), idx])
+            draws = std * rng.standard_normal((int(f.sum()), n))
+            errors[:, first:first + n] = draws[np.cumsum(f) - 1]   # zero-order hold between samples
+        errors[:, first:first + n] += np.asarray(spec["bias"], dtype=float)
         fresh[:, first:first + n] = f[:, None]
     return errors, fresh
 
