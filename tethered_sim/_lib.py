@@ -22,7 +22,21 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 GENERATED = ROOT / "generated"
 BUILD = Path(os.environ.get("TETHERED_SIM_BUILD", ROOT / "build"))
-CFLAGS = ["-O3", "-fPIC", "-shared", "-fno-math-errno"]
+# -march=native: the library is built on the machine that uses it (about 1.5x faster steps);
+# -ffp-contract=off keeps every operation IEEE-rounded as written (no FMA contraction), so the
+# results do not depend on the CPU's instruction set.
+CFLAGS = ["-O3", "-fPIC", "-shared", "-fno-math-errno", "-march=native", "-ffp-contract=off"]
+
+
+def _cpu_identity() -> bytes:
+    """What -march=native depends on: the CPU model and feature flags (part of the cache key)."""
+    try:
+        lines = Path("/proc/cpuinfo").read_text().splitlines()
+    except OSError:
+        import platform
+        return platform.processor().encode()
+    keep = [ln for ln in lines if ln.split(":")[0].strip() in ("model name", "flags", "Features", "CPU part")]
+    return "\n".join(sorted(set(keep))).encode()
 
 
 def _sources() -> list[Path]:
@@ -35,6 +49,7 @@ def _sources() -> list[Path]:
 def library_path() -> Path:
     """Path of the compiled library for the current generated sources (not built)."""
     h = hashlib.sha256(" ".join(CFLAGS).encode())
+    h.update(_cpu_identity())
     for src in _sources():
         h.update(src.name.encode())
         h.update(src.read_bytes())
