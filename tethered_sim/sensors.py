@@ -71,10 +71,10 @@ def platform_errors(spec: dict, t: np.ndarray, seed: int, platform_rows: np.ndar
     if sa == sv == sw == 0 and not bv.any() and not bw.any():
         return None
     out = np.array(platform_rows, dtype=float)
-    sample = np.floor(t * float(spec["rate"]) + 1e-9).astype(np.int64)
-    sample -= sample[0]
+    sample = np.floor(t * float(spec["rate"]) + 1e-9).astype(np.int64)   # any order of times
+    sample -= sample.min()
     rng = np.random.default_rng([int(seed), len(SENSORS)])
-    draws = rng.standard_normal((int(sample[-1]) + 1, 9))[sample]
+    draws = rng.standard_normal((int(sample.max()) + 1, 9))[sample]
     n = len(t)
     if sa > 0:
         R = out[:, 0:9].reshape(n, 3, 3) @ _rotation(sa * draws[:, 0:3])

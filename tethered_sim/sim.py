@@ -216,19 +216,18 @@ def prepare(cfg: dict) -> Prepared:
 
     t_int = np.arange(n_pad + 1) * dt
     known = int(cfg["controller"]["platform_derivatives"])
-    # one evaluation on the grid of steps and midpoints (RK4 stage times), split afterwards
-    E_all = exo_rows(np.arange(2 * n_pad + 1) * (dt / 2), platform, trajectory)[0]
-    exact = np.ascontiguousarray(E_all[0::2])
-    plat_meas = sensors.platform_errors(cfg["sensors"]["platform"], np.arange(2 * n_pad + 1) * (dt / 2),
-                                        sim["seed"], E_all[:, 0:33])
+    # one evaluation at the steps t_k followed by the midpoints t_k + dt/2 (the RK4 stage
+    # times): both blocks are contiguous slices of it, as the fast call path needs
+    t_all = np.concatenate([t_int, (np.arange(n_pad) + 0.5) * dt])
+    E_all = exo_rows(t_all, platform, trajectory)[0]
+    plat_meas = sensors.platform_errors(cfg["sensors"]["platform"], t_all, sim["seed"], E_all[:, 0:33])
+    exact = E_all[: n_pad + 1]
+    measured = E_all
     if known < 3 or plat_meas is not None:           # the controller's copy of the platform differs
         measured = truncate_platform(E_all, known)
         if plat_meas is not None:
             measured[:, 0:33] = truncate_platform(plat_meas, known, columns=33)
-        E_int = np.ascontiguousarray(measured[0::2])
-    else:
-        measured, E_int = E_all, exact
-    E_half = np.ascontiguousarray(measured[1::2])
+    E_int, E_half = measured[: n_pad + 1], measured[n_pad + 1:]
     plan = np.unique(np.r_[np.arange(0, n_steps + 1, max(1, int(round(PLAN_CHECK_PERIOD / dt)))), n_steps])
     check_plan(exact[plan, 54:75], exact[plan, 0:33], t_int[plan], nom, cfg["limits"])
 
