@@ -141,9 +141,11 @@ class Platform:
         """Platform state and derivatives at times t, shape (N,) [s]."""
         t = np.array(t, dtype=float, ndmin=1)  # own copy: the sample is immutable
         hit = _SAMPLE_MEMO.get(self._memo_key, t)
-        if hit is not None:
-            return PlatformSample(t=t, **{k: getattr(hit, k).copy() for k in _SAMPLE_ARRAYS})
+        if hit is not None:          # the memo's arrays are read-only, so they can be shared
+            return PlatformSample(t=t, **{k: getattr(hit, k) for k in _SAMPLE_ARRAYS})
         out = self._sample(t)
+        for k in _SAMPLE_ARRAYS:
+            getattr(out, k).flags.writeable = False
         _SAMPLE_MEMO.put(self._memo_key, t, out)
         return out
 

@@ -130,8 +130,10 @@ class Trajectory:
         hit = _PLAN_MEMO.get(key, t)
         if hit is None:
             hit = self._plan(t)
+            for a in hit:
+                a.flags.writeable = False     # shared with the memo: read-only, not copied
             _PLAN_MEMO.put(key, t, hit)
-        q, f_L, r_all = (a.copy() for a in hit)
+        q, f_L, r_all = hit
         psi = platform_sample.yaw + np.array([self.params["yaw_offset"], 0.0, 0.0])
         return DesiredSample(t=t, q=q, f_L=f_L, psi=psi, r=r_all)
 
