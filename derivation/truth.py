@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .model import E_Z, skew, vec
+from .model import E_Z, vec
 from .program import Program
 
 

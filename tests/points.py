@@ -1,7 +1,6 @@
 """Random evaluation points in the regular domain, shared by the tests."""
 from __future__ import annotations
 
-import numpy as np
 
 from tethered_sim import layout
 from tests.reference import random_rotation

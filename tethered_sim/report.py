@@ -8,7 +8,6 @@ every claim; they are not tuned to the results.
 """
 from __future__ import annotations
 
-import json
 import os
 import shutil
 import sys

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import layout, sensors
+from . import sensors
 from ._lib import FastCall, function, manifest
 from .control import Gains
 from .layout import Params

@@ -39,7 +39,6 @@ histograms.png, scatter.png.  See README, section "Monte Carlo sweeps".
 """
 from __future__ import annotations
 
-import argparse
 import copy
 import csv
 import io
@@ -56,7 +55,7 @@ from typing import Callable
 
 import numpy as np
 
-from .config import ConfigError, _toml_value, load_config, parse_set
+from .config import ConfigError, _toml_value, load_config
 from .results import OUTPUTS, _replace_dir, _sibling, summary_json
 
 __all__ = [
