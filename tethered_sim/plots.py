@@ -14,8 +14,9 @@ from matplotlib.figure import Figure
 from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (registers the "3d" projection)
 
 from tethered_sim.results import col
+from tethered_sim.rotations import quat_to_R
 
-__all__ = ["PLOT_FILES", "make_plots", "platform_frame_position", "quaternion_to_matrix"]
+__all__ = ["PLOT_FILES", "make_plots", "platform_frame_position"]
 
 PLOT_FILES = ("outputs.png", "estimates.png", "trajectory3d.png", "inputs.png")
 _DPI = 110
@@ -32,28 +33,13 @@ _LABELS = {
 }
 
 
-def quaternion_to_matrix(q: np.ndarray) -> np.ndarray:
-    """Rotation matrices (n, 3, 3) from quaternions (n, 4) [w, x, y, z], normalized first."""
-    q = np.asarray(q, dtype=float)
-    q = q / np.linalg.norm(q, axis=1, keepdims=True)
-    w, x, y, z = q.T
-    return np.stack(
-        [
-            np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], axis=-1),
-            np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], axis=-1),
-            np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], axis=-1),
-        ],
-        axis=1,
-    )
-
-
 def _cols(log: np.ndarray, *names: str) -> np.ndarray:
     return log[:, [col(n) for n in names]]
 
 
 def platform_frame_position(log: np.ndarray) -> np.ndarray:
     """Vehicle position in the platform frame, r = R_C^T (p_R - p_C), shape (n, 3)."""
-    R_C = quaternion_to_matrix(_cols(log, "qcw", "qcx", "qcy", "qcz"))
+    R_C = quat_to_R(_cols(log, "qcw", "qcx", "qcy", "qcz"))
     d = _cols(log, "px", "py", "pz") - _cols(log, "pcx", "pcy", "pcz")
     return np.einsum("nji,nj->ni", R_C, d)
 

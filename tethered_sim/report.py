@@ -18,7 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .results import _replace_dir, _sibling, col, summary_json, write_csv
+from .results import _replace_dir, _sibling, col, error, summary_json, write_csv
+from .rotations import link_direction
 
 # name: (case preset, extra --set overrides, label)
 RUNS = {
@@ -48,20 +49,12 @@ WORSE = 1.25                # "measurably worse": 25 % larger RMS position error
 WINDOW = 5.0                # s, window of the windowed maxima
 
 
-def _direction(phi, delta):
-    return np.stack([np.cos(delta) * np.cos(phi), -np.sin(delta), np.cos(delta) * np.sin(phi)], axis=-1)
-
-
 def position_error(log, which="desired"):
     """|r_d - r| (which="desired") or |r_hat - r| (which="estimate") in the platform frame [m]."""
-    r = log[:, [col("l")]] * _direction(log[:, col("phi")], log[:, col("delta")])
+    r = log[:, [col("l")]] * link_direction(log[:, col("phi")], log[:, col("delta")]).T
     suffix = "_d" if which == "desired" else "_hat"
-    o = log[:, [col("l" + suffix)]] * _direction(log[:, col("phi" + suffix)], log[:, col("delta" + suffix)])
+    o = log[:, [col("l" + suffix)]] * link_direction(log[:, col("phi" + suffix)], log[:, col("delta" + suffix)]).T
     return np.linalg.norm(o - r, axis=1)
-
-
-def _wrap(a):
-    return (a + np.pi) % (2 * np.pi) - np.pi
 
 
 def windowed_max(t, e, start, stop, width=WINDOW):
@@ -112,7 +105,7 @@ def run_figures(run: dict, settle: float) -> dict:
     e_pos = position_error(log)
     e_est = position_error(log, "estimate")
     e_f = np.abs(log[:, col("f_L_d")] - log[:, col("f_L")])
-    e_psi = np.abs(_wrap(log[:, col("psi_d")] - log[:, col("psi")]))
+    e_psi = np.abs(error(log, "psi_d", "psi"))
     e_fhat = np.abs(log[:, col("f_L_hat")] - log[:, col("f_L")])
     fig.update(
         position_rms=float(np.sqrt(np.mean(e_pos[after] ** 2))), position_max=float(e_pos[after].max()),
@@ -245,16 +238,11 @@ def _plot_abs_errors(runs: dict, rows, error, title: str, path: Path) -> None:
     fig.savefig(path)
 
 
-def _tracking_error(log, y):
-    err = log[:, col(y + "_d")] - log[:, col(y)]
-    return _wrap(err) if y in ("phi", "delta", "psi") else err
-
-
 def plot_tracking(runs: dict, path: Path) -> None:
     """Fig. 3a: tracking error of each output for each case."""
     rows = [("l", "m", "|l_d - l|"), ("phi", "rad", "|phi_d - phi|"), ("delta", "rad", "|delta_d - delta|"),
             ("f_L", "N", "|f_L,d - f_L|"), ("psi", "rad", "|psi_d - psi|")]
-    _plot_abs_errors(runs, rows, _tracking_error, "Fig. 3a: output tracking errors per case", path)
+    _plot_abs_errors(runs, rows, lambda log, y: error(log, y + "_d", y), "Fig. 3a: output tracking errors per case", path)
 
 
 def plot_estimation(runs: dict, path: Path) -> None:
@@ -262,7 +250,7 @@ def plot_estimation(runs: dict, path: Path) -> None:
     rows = [(y, u, f"|{y} est. err.|") for y, u in (("l", "m"), ("phi", "rad"), ("delta", "rad"),
                                                     ("l_dot", "m/s"), ("phi_dot", "rad/s"),
                                                     ("delta_dot", "rad/s"), ("f_L", "N"))]
-    _plot_abs_errors(runs, rows, lambda log, y: log[:, col(y + "_hat")] - log[:, col(y)],
+    _plot_abs_errors(runs, rows, lambda log, y: error(log, y + "_hat", y),
                      "Fig. 3b: estimation errors |estimate - truth| per case (f_L estimate: w_8)", path)
 
 

@@ -197,7 +197,7 @@ def write_results(out_dir, log, summary: dict, plots: bool = True) -> Path:
 # Metrics.
 # --------------------------------------------------------------------------
 
-def _error(log: np.ndarray, name: str, reference: str) -> np.ndarray:
+def error(log: np.ndarray, name: str, reference: str) -> np.ndarray:
     """log[name] - log[reference], wrapped to [-pi, pi) for angles."""
     err = log[:, col(name)] - log[:, col(reference)]
     if reference in ANGLES:
@@ -221,13 +221,13 @@ def metrics(log, settle_time: float = 10.0, observer_tolerance: float = 0.01) ->
         if not after.any():
             errors[name] = {"rms": None, "max_abs": None}
             continue
-        err = _error(arr[after], f"{name}_d", name)
+        err = error(arr[after], f"{name}_d", name)
         errors[name] = {"rms": float(np.sqrt(np.mean(err**2))), "max_abs": float(np.max(np.abs(err)))}
     if len(t) == 0:
         return {"settle_time": float(settle_time), "observer_tolerance": float(observer_tolerance),
                 "errors": errors, "observer_convergence_time": None, "min_f_L": None, "max_f_R": None}
 
-    est = np.abs(np.column_stack([_error(arr, f"{x}_hat", x) for x in ESTIMATED_STATES]))
+    est = np.abs(np.column_stack([error(arr, f"{x}_hat", x) for x in ESTIMATED_STATES]))
     ok = np.all(est <= observer_tolerance * est[0], axis=1)
     bad = np.flatnonzero(~ok)
     if bad.size == 0:
