@@ -136,10 +136,12 @@ if __name__ == "__main__":
     raise SystemExit(main())
 
 
-def evaluate(name: str, *args) -> list[np.ndarray]:
+def evaluate(name: str, *args, domain=None) -> list[np.ndarray]:
     """Evaluate generated function `name` on numpy inputs (ordinary path), checking finiteness.
 
-    Raises NonFiniteError naming the function and the input or output.
+    `domain(results)`, if given, runs before the finiteness check of the results, so a wrapper
+    can name a degenerate condition (raising SingularityError) instead of a bare non-finite
+    result. Raises NonFiniteError naming the function and the input or output.
     """
     from .errors import NonFiniteError
 
@@ -153,6 +155,8 @@ def evaluate(name: str, *args) -> list[np.ndarray]:
             raise NonFiniteError(f"{name}: non-finite value in input {f.name_in(i)!r}: {a}")
         arrs.append(a)
     res = [np.array(r, dtype=float).ravel() for r in f.call(arrs)]
+    if domain is not None:
+        domain(res)
     for j, r in enumerate(res):
         if not np.all(np.isfinite(r)):
             raise NonFiniteError(f"{name}: non-finite result {f.name_out(j)!r}")

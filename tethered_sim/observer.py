@@ -18,19 +18,17 @@ def attitude_from_sensors(R_C, phi, delta, acc, mag, f_R, m_R, h_W):
     acc: accelerometer R_R^T (p_ddot + g e_z) [m/s^2]; mag: magnetometer R_R^T h^W;
     f_R: commanded thrust [N]; h_W: unit magnetic field, world frame.
     """
-    from .rotations import link_direction
+    def domain(res):
+        # w_8 and |s_1^W x h^W| are outputs of the generated W_R: check them before its NaNs
+        w8, n = float(res[1][0]), float(res[2][0])
+        if not w8 > TENSION_MIN:
+            raise SingularityError(f"attitude: tension estimate w_8 = {w8:.3g} N <= 0 "
+                                   "(slack link: attitude unobservable)")
+        if not n >= PARALLEL_MIN:
+            raise SingularityError(f"attitude: link direction parallel to the magnetic field "
+                                   f"(|s_1 x h| = {n:.3g})")
 
-    # Degenerate conditions first (the generated W_R would divide by zero there).
-    w8 = float(np.linalg.norm(np.array([0.0, 0.0, f_R]) - m_R * np.asarray(acc, dtype=float)))
-    if not w8 > TENSION_MIN:
-        raise SingularityError(f"attitude: tension estimate w_8 = {w8:.3g} N <= 0 "
-                               "(slack link: attitude unobservable)")
-    s1_W = np.reshape(R_C, (3, 3)) @ link_direction(phi, delta)
-    n = float(np.linalg.norm(np.cross(s1_W, h_W)))
-    if n < PARALLEL_MIN:
-        raise SingularityError(f"attitude: link direction parallel to the magnetic field "
-                               f"(|s_1 x h| = {n:.3g})")
-    R, w8, _ = evaluate("attitude", np.ravel(R_C), [phi, delta], acc, mag, [f_R], [m_R], h_W)
+    R, w8, _ = evaluate("attitude", np.ravel(R_C), [phi, delta], acc, mag, [f_R], [m_R], h_W, domain=domain)
     return R.reshape(3, 3), float(w8[0])
 
 
