@@ -212,23 +212,22 @@ def _build_kind(fn, K) -> list[ca.Function]:
     up = flags[0]
     c_upd = ca.vertcat(comp, up * z_next + (1 - up) * z_hat, s_int + up * T_c * xi_s,
                        up * held_s + (1 - up) * u_hold, meas_s, up * qa + (1 - up) * q_att)
+    # (the truth's q, q_dot, psi and cos(delta) at t come along for the log)
     update = ca.Function("sample_update" + K.name, [x, c, exo, noise, par, flags, T_c],
-                         [c_upd, w8_s, s1h_s, R_hat_s],
+                         [c_upd, w8_s, s1h_s, R_hat_s, ca.vertcat(q, q_dot, psi_of(R_R)), ca.cos(q[2])],
                          ["x", "c", "exo", "noise", "par", "flags", "T_c"],
-                         ["c_next", "w_8", "s1_x_h", "R_hat"], {"cse": True})
+                         ["c_next", "w_8", "s1_x_h", "R_hat", "truth_q", "cos_delta"], {"cse": True})
 
-    # Truth stage tau into the step with the controller output held; truth outputs for the log.
+    # Truth stage tau into the step with the controller output held.
     tau = ca.SX.sym("tau")
     x_dot_h, f_L_h, _, _, _ = truth(K.applied(comp, u_hold, tau))
     held_stage = ca.Function("held_stage" + K.name, [x, c, exo, par, tau], [x_dot_h, f_L_h], {"cse": True})
-    truth_out = ca.Function("truth_out" + K.name, [x, exo, par],
-                            [ca.vertcat(q, q_dot, psi_of(R_R)), ca.cos(q[2])], {"cse": True})
     # Between updates: the compensator integrates the held u_bar; the input applied at tau = 0.
     advance = ca.Function("advance" + K.name, [c, tau],
                           [ca.vertcat(K.applied_comp(comp, u_hold, tau), c[4:36])])
     applied = ca.Function("applied" + K.name, [c], [K.applied(comp, u_hold, 0)])
-    fns = [stage, update, held_stage, truth_out, advance, applied]
-    return fns + _steps(K.name, stage, update, held_stage, truth_out, advance, applied)
+    fns = [stage, update, held_stage, advance, applied]
+    return fns + _steps(K.name, stage, update, held_stage, advance, applied)
 
 
 def _normalize(xn):
@@ -251,7 +250,7 @@ def _code(diag_min, stop_on_slack, xn, cn, log):
     return (stop_on_slack * (diag_min[0] <= 0) + 2 * (diag_min[1] <= 0) + 4 * singular + 8 * nonfinite)
 
 
-def _steps(suffix, stage, update, held, truth_out, advance, applied):
+def _steps(suffix, stage, update, held, advance, applied):
     x = ca.MX.sym("x", N_X)
     c = ca.MX.sym("c", N_C)
     ea, eb, ec = (ca.MX.sym(n, N_EXO) for n in ("exo_a", "exo_b", "exo_c"))
@@ -276,7 +275,7 @@ def _steps(suffix, stage, update, held, truth_out, advance, applied):
     # sampled: optional controller update at t, then RK4 of the truth with the output held
     flags = ca.MX.sym("flags", N_FLAGS)
     T_c = ca.MX.sym("T_c")
-    cu, w8, s1h, R_hat = update(x, c, ea, noise, par, flags, T_c)
+    cu, w8, s1h, R_hat, qqp, cos_delta = update(x, c, ea, noise, par, flags, T_c)
     h1, f1 = held(x, cu, ea, par, 0)
     h2, f2 = held(x + dt / 2 * h1, cu, eb, par, dt / 2)
     h3, f3 = held(x + dt / 2 * h2, cu, eb, par, dt / 2)
@@ -284,7 +283,6 @@ def _steps(suffix, stage, update, held, truth_out, advance, applied):
     xs = _normalize(x + dt / 6 * (h1 + 2 * h2 + 2 * h3 + h4))
     cu_next = advance(cu, dt)
     # log at t: the state, the inputs applied from t on, the estimates available at t
-    qqp, cos_delta = truth_out(x, ea, par)
     u_applied = applied(cu)
     log_s = ca.vertcat(x, qqp[0:6], f1, qqp[6], u_applied, c[4:10], w8, ca.atan2(R_hat[3], R_hat[0]))
     fl_min = ca.fmin(ca.fmin(f1, f2), ca.fmin(f3, f4))
