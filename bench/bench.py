@@ -44,7 +44,7 @@ import sympy as sp                       # noqa: E402
 from tethered_sim import _lib, sim       # noqa: E402
 from tethered_sim.config import load_config   # noqa: E402
 
-SCHEMA = 1
+SCHEMA = 2
 ROUNDS = 7                 # repeats: every method is timed once per round, round-robin
 MIN_BATCH_S = 0.15         # each repeat of a per-call timing runs at least this long
 HARNESS_CALLS = 1_000_000  # raw-C control law: calls per repeat
@@ -419,18 +419,55 @@ def bench_make() -> dict:
 
 # ---------------------------------------------------------------- 6. sweep throughput
 
-SWEEP_RUNS = 8
+SWEEP_RUNS = 64          # per throughput campaign: enough for the lane-batched groups of 2 workers
+CAMPAIGN_RUNS = 1000     # the target's campaign, measured, in sampled mode
+
+
+def bench_lanes() -> dict:
+    """The lane-batched kernel against the scalar loop on the same LANES runs (60 s task, each mode)."""
+    from tethered_sim import batch
+    out = {"lanes": batch.lanes()}
+    for mode in ("sampled", "continuous"):
+        cfgs = [load_config(sets=[f"sim.mode={mode}", f"sim.seed={i}"]) for i in range(batch.lanes())]
+        ps = [sim.prepare(c) for c in cfgs]
+        t_s, t_b = [], []
+        for _ in range(3):
+            t0 = time.perf_counter()
+            for p in ps:
+                sim.loop(p)
+            t_s.append(time.perf_counter() - t0)
+            t0 = time.perf_counter()
+            results = list(batch.run_batch(cfgs))
+            t_b.append(time.perf_counter() - t0)
+        assert all(r.status == "ok" for _, r in results)
+        out[mode] = {"scalar_loops_s": summary(t_s), "batched_runs_s": summary(t_b),
+                     "speedup": float(np.median(t_s) / np.median(t_b))}
+    return out
 
 
 def bench_sweep() -> dict:
-    """Section 6: runs per second of a campaign of SWEEP_RUNS default 60 s runs, local engine,
-    1 and 2 workers, continuous and sampled mode (one campaign each)."""
+    """Section 6: runs per second of campaigns of SWEEP_RUNS default 60 s runs, local engine, 1 and 2
+    workers, both modes (lane-batched groups), one by one for comparison, and the 1,000-run campaign."""
+    from tethered_sim import sweep
     from tethered_sim.sweep import sweep_throughput
     out = {}
     for mode in ("continuous", "sampled"):
         for workers in (1, 2):
             log(f"sweep: {SWEEP_RUNS} runs, {mode}, {workers} worker(s)")
             out[f"{mode}_{workers}"] = sweep_throughput(SWEEP_RUNS, workers, [f"sim.mode={mode}"])
+    old = sweep.BATCH_MIN
+    try:
+        sweep.BATCH_MIN = 10 ** 9                          # every run alone, on the scalar kernel
+        for mode in ("continuous", "sampled"):
+            log(f"sweep: {SWEEP_RUNS} runs, {mode}, 2 workers, one by one")
+            out[f"{mode}_2_one_by_one"] = sweep_throughput(SWEEP_RUNS, 2, [f"sim.mode={mode}"])
+    finally:
+        sweep.BATCH_MIN = old
+    log(f"sweep: the {CAMPAIGN_RUNS}-run campaign, sampled, 2 workers")
+    t0 = time.perf_counter()
+    rate = sweep_throughput(CAMPAIGN_RUNS, 2, ["sim.mode=sampled"])
+    out["campaign"] = {"runs": CAMPAIGN_RUNS, "mode": "sampled", "workers": 2,
+                       "s": CAMPAIGN_RUNS / rate, "wall_s": time.perf_counter() - t0}
     return out
 
 
@@ -449,8 +486,7 @@ def targets(fig: dict) -> dict:
         "lambdify_over_fast_path": (us[lam]["median"] / us["compiled_fast_path"]["median"], ">=", 300.0),
         "python_loop_over_raw_c_loop": (fig["paper_task"]["python_loop_over_raw_c"], "<=", 1.5),
         "end_to_end_over_raw_c_loop": (fig["paper_task"]["end_to_end_over_raw_c"], "<=", 1.5),
-        "campaign_1000_runs_s": (1000.0 / max(fig["sweep"]["continuous_2"], fig["sweep"]["sampled_2"]),
-                                 "<=", 60.0),
+        "campaign_1000_runs_s": (fig["sweep"]["campaign"]["s"], "<=", 60.0),
     }
     return {k: {"measured": m, "op": op, "limit": lim, "pass": bool(m <= lim if op == "<=" else m >= lim)}
             for k, (m, op, lim) in rows.items()}
@@ -524,10 +560,23 @@ def table(fig: dict) -> list:
     rows.append(_timing_row("make generate (python -m derivation.generate TMP)", mk["generate"]))
     rows.append(_timing_row("make build, from scratch (python -m tethered_sim._lib, empty folder)", mk["build"]))
 
-    rows.append(f"6. sweep throughput, runs per second ({SWEEP_RUNS} runs of the 60 s task, local engine)")
+    ln = fig["lanes"]
+    rows.append(f"6. sweeps. Lane-batched kernel (generated/batch.c, {ln['lanes']} runs per call) vs the "
+                f"scalar loop, the same {ln['lanes']} runs of the 60 s task; seconds")
+    for mode in ("sampled", "continuous"):
+        rows.append(_timing_row(f"{mode}: {ln['lanes']} scalar loops (sim.loop)", ln[mode]["scalar_loops_s"]))
+        rows.append(_timing_row(f"{mode}: one batch.run_batch (prepare, loop, results)", ln[mode]["batched_runs_s"],
+                                f"{ln[mode]['speedup']:.2f}x faster per run"))
+    rows.append(f"   sweep throughput, runs per second ({SWEEP_RUNS} runs of the 60 s task, local engine)")
     for k, v in fig["sweep"].items():
-        mode, workers = k.rsplit("_", 1)
-        rows.append(Row(f"{mode} mode, {workers} worker(s)", _num(v), "", "1"))
+        if k == "campaign":
+            continue
+        mode, workers = k.split("_", 2)[:2]
+        how = "one by one (scalar kernel)" if k.endswith("one_by_one") else "lane-batched groups"
+        rows.append(Row(f"{mode} mode, {workers} worker(s), {how}", _num(v), "", "1"))
+    cp = fig["sweep"]["campaign"]
+    rows.append(Row(f"{cp['runs']:,}-run campaign, {cp['mode']} mode, {cp['workers']} workers [s]", _num(cp["s"]), "", "1",
+                    f"continuous mode at its {SWEEP_RUNS}-run rate: {1000 / fig['sweep']['continuous_2']:.0f} s"))
 
     rows.append("5. targets")
     names = {
@@ -539,7 +588,7 @@ def table(fig: dict) -> list:
         "lambdify_over_fast_path": "speed-up fast path over sympy.lambdify (a) [x]",
         "python_loop_over_raw_c_loop": "paper task: Python loop / raw-C loop [x]",
         "end_to_end_over_raw_c_loop": "paper task: end to end / raw-C loop [x]",
-        "campaign_1000_runs_s": f"1,000-run campaign, 2 workers [s] (from {SWEEP_RUNS} runs, best mode)",
+        "campaign_1000_runs_s": "1,000-run campaign, 2 workers, sampled mode, measured [s]",
     }
     for k, label in names.items():
         t = tg[k]
@@ -597,6 +646,7 @@ def main() -> int:
         fig["arithmetic_ops"] = op_counts()
         fig["paper_task"] = bench_task(cfg, p, loop_bin, lib, tmp)
     fig["make"] = bench_make()
+    fig["lanes"] = bench_lanes()
     fig["sweep"] = bench_sweep()
     fig["targets"] = targets(fig)
     fig["machine"]["load_average_end"] = load_average()

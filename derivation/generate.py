@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-from . import baseline, decoupling, flatness, observer, step, truth
+from . import baseline, batch, decoupling, flatness, observer, step, truth
 from .codegen import CSE, arithmetic_ops, source_stamp, sx_function, write_c
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -146,6 +146,7 @@ def main(argv: list[str] | None = None) -> int:
     groups = build_functions()
     for module, fs in groups.items():
         write_c(out, module, fs, stamp)
+    batch.write(out, [f for f in groups["step"] if f.name().startswith("step_")], stamp)
     man = manifest(groups, stamp)
     (out / "manifest.json").write_text(json.dumps(man, indent=2, sort_keys=True) + "\n")
     for name, info in sorted(man["functions"].items()):

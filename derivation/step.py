@@ -1,7 +1,9 @@
 """The fused simulation step: sensors, observer (21), controller, compensator, truth, RK4.
 
-Built from the generated functions (CasADi graph composition, no SymPy), so the
-simulator's Python loop makes one call per chunk of CHUNK steps.
+Built from the generated functions (CasADi graph composition, no SymPy), then
+expanded into one flat SX function per step, so the simulator's Python loop makes
+one call per chunk of CHUNK steps; derivation/batch.py writes the same steps for
+several runs at once (SIMD across runs, for sweeps).
 
 Layouts (tethered_sim/sim.py mirrors them):
   x   (13) truth state: p_R, v_R (world), quaternion (scalar first), w_R (body)
@@ -269,8 +271,8 @@ def _steps(suffix, stage, update, held, advance, applied):
     code = _code(dmin, par[42], xn, cn, log)
     names_in = ["x", "c", "exo_a", "exo_b", "exo_c", "noise", "par", "dt"]
     names_out = ["x_next", "c_next", "log", "code", "diag"]
-    cont = ca.Function("step_continuous" + suffix, [x, c, ea, eb, ec, noise, par, dt],
-                       [xn, cn, log, code, dmin], names_in, names_out)
+    cont = _expanded(ca.Function("step_continuous" + suffix, [x, c, ea, eb, ec, noise, par, dt],
+                                 [xn, cn, log, code, dmin], names_in, names_out))
 
     # sampled: optional controller update at t, then RK4 of the truth with the output held
     flags = ca.MX.sym("flags", N_FLAGS)
@@ -288,9 +290,16 @@ def _steps(suffix, stage, update, held, advance, applied):
     fl_min = ca.fmin(ca.fmin(f1, f2), ca.fmin(f3, f4))
     dmin_s = ca.vertcat(fl_min, u_applied[0], qqp[0], cos_delta, w8, s1h)
     code_s = _code(dmin_s, par[42], xs, cu_next, log_s)
-    samp = ca.Function("step_sampled" + suffix, [x, c, ea, eb, ec, noise, par, dt, flags, T_c],
-                       [xs, cu_next, log_s, code_s, dmin_s], names_in + ["flags", "T_c"], names_out)
+    samp = _expanded(ca.Function("step_sampled" + suffix, [x, c, ea, eb, ec, noise, par, dt, flags, T_c],
+                                 [xs, cu_next, log_s, code_s, dmin_s], names_in + ["flags", "T_c"], names_out))
     return [cont, samp, _chunk("chunk_continuous" + suffix, cont), _chunk("chunk_sampled" + suffix, samp)]
+
+
+def _expanded(f: ca.Function) -> ca.Function:
+    """The composed step as one flat SX function (CSE across the parts): the same operations in the
+    same order, about 20 % faster than the composition, and what derivation/batch.py translates."""
+    fx = f.expand()
+    return ca.Function(f.name(), fx.sx_in(), fx.call(fx.sx_in()), f.name_in(), f.name_out(), {"cse": True})
 
 
 def _chunk(name: str, step: ca.Function) -> ca.Function:

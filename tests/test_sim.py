@@ -99,6 +99,7 @@ def test_non_finite_value_stops_the_run_with_its_time():
     """A NaN sensor sample (a broken accelerometer at t = 0.5 s) stops the run: no NaN is logged."""
     cfg = load_config(sets=["sim.duration=2", "sim.log_every=1"])
     p = prepare(cfg)
+    p.errors = p.errors.copy()                      # prepared arrays are read-only (shared between runs)
     p.errors[500, 3] = np.nan
     from tethered_sim.sim import loop
     logs, codes, diags, stop_code, stop_step = loop(p)

@@ -72,6 +72,30 @@ def without_times(rows):
     return [{k: v for k, v in r.items() if k not in sweep.TIME_COLUMNS} for r in rows]
 
 
+def inject(monkeypatch, fault):
+    """Run fault(cfg) before every run, on the one-by-one path and on the lane-batched path
+    (where a fault that raises becomes that run's result, as a failing prepare does)."""
+    real, real_batch = sweep._simulate, sweep._simulate_batch
+
+    def simulate(cfg):
+        fault(cfg)
+        return real(cfg)
+
+    def simulate_batch(cfgs):
+        ok, out = [], []
+        for i, cfg in enumerate(cfgs):
+            try:
+                fault(cfg)
+                ok.append(i)
+            except Exception as exc:
+                out.append((i, exc))
+        out += [(ok[j], r) for j, r in real_batch([cfgs[i] for i in ok])]
+        return out
+
+    monkeypatch.setattr(sweep, "_simulate", simulate)
+    monkeypatch.setattr(sweep, "_simulate_batch", simulate_batch)
+
+
 def no_children_left():
     return not [p for p in multiprocessing.active_children() if p.name == "tethered-sweep-worker"]
 
@@ -173,15 +197,14 @@ def test_failed_and_infeasible_runs_are_rows(tmp_path, monkeypatch):
     spec = spec_of(tmp_path, FAILING)
     boom = next(t for t in sweep.make_tasks(spec, 16) if expected_category(dict(t.values)) == "ok")
     boom_seed = boom.seed
-    real = sweep._simulate
 
-    def simulate(cfg):                     # one run hits a bug (not a ValueError)
+    def fault(cfg):                        # one run hits a bug (not a ValueError)
         if cfg["sim"]["seed"] == boom_seed:
             raise RuntimeError("simulated bug")
-        return real(cfg)
 
-    monkeypatch.setattr(sweep, "_simulate", simulate)
+    inject(monkeypatch, fault)
     c = sweep.run_campaign(spec, 16, workers=2)
+    assert all(isinstance(g, sweep.RunGroup) for g in sweep.make_groups(sweep.make_tasks(spec, 16), 2))
     assert c.finished == 16 and not c.interrupted
     cats = [sweep.status_category(r["status"]) for r in c.rows]
     for r, cat in zip(c.rows, cats):
@@ -220,46 +243,55 @@ def test_summary_percentiles_and_worst(tmp_path):
 # Worker death.
 # --------------------------------------------------------------------------
 
-def test_worker_death_is_retried_once(tmp_path, monkeypatch):
+@pytest.mark.parametrize("runs", [4, 16])
+def test_worker_death_is_retried_once(tmp_path, monkeypatch, runs):
+    """4 runs on 2 workers go one by one; 16 go in lane-batched groups (a group dies as a whole)."""
     spec = spec_of(tmp_path)
-    reference = sweep.run_campaign(spec, 4, workers=2)
+    reference = sweep.run_campaign(spec, runs, workers=2)
     marker = tmp_path / "crashed-once"
     crash_seed = sweep.run_seed(spec.seed, 2)
-    real = sweep._simulate
 
-    def simulate(cfg):                     # runs in the (forked) worker
+    def fault(cfg):                        # runs in the (forked) worker
         if cfg["sim"]["seed"] == crash_seed and not marker.exists():
             marker.write_text("x")
             os._exit(3)
-        return real(cfg)
 
-    monkeypatch.setattr(sweep, "_simulate", simulate)
-    c = sweep.run_campaign(spec, 4, workers=2)
-    assert marker.exists() and c.deaths == [(2, "exit code 3")]
-    assert [r["status"] for r in c.rows] == ["ok"] * 4
+    inject(monkeypatch, fault)
+    c = sweep.run_campaign(spec, runs, workers=2)
+    group = next(g for g in sweep.make_groups(sweep.make_tasks(spec, runs), 2)
+                 if 2 in ([g.index] if isinstance(g, sweep.RunTask) else [t.index for t in g.tasks]))
+    ran_with = (2,) if isinstance(group, sweep.RunTask) else tuple(t.index for t in group.tasks)
+    assert runs == 4 or len(ran_with) > 1
+    assert marker.exists() and c.deaths == [(ran_with, "exit code 3")]
+    assert [r["status"] for r in c.rows] == ["ok"] * runs
     assert without_times(c.rows) == without_times(reference.rows)      # the retried run is the same run
-    assert sweep.summarize(c)["worker_deaths"] == [{"index": 2, "seed": crash_seed, "detail": "exit code 3"}]
+    deaths = sweep.summarize(c)["worker_deaths"]
+    assert deaths == [{"runs": list(ran_with), "seeds": [c.tasks[i].seed for i in ran_with],
+                       "detail": "exit code 3"}]
     assert no_children_left()
 
 
-def test_worker_dying_twice_is_a_crashed_row(tmp_path, monkeypatch):
+@pytest.mark.parametrize("runs", [4, 16])
+def test_worker_dying_twice_is_a_crashed_row(tmp_path, monkeypatch, runs):
+    """A run that always kills its worker: after its group died twice, the group's runs are run one
+    by one, so the crash is attributed to exactly that run and the others finish."""
     spec = spec_of(tmp_path)
     crash_seed = sweep.run_seed(spec.seed, 1)
-    real = sweep._simulate
 
-    def simulate(cfg):
+    def fault(cfg):
         if cfg["sim"]["seed"] == crash_seed:
             faulthandler.disable()         # pytest's handler would print the worker's stack
             os.kill(os.getpid(), signal.SIGSEGV)
-        return real(cfg)
 
-    monkeypatch.setattr(sweep, "_simulate", simulate)
-    c = sweep.run_campaign(spec, 4, workers=2)
-    assert c.finished == 4
+    inject(monkeypatch, fault)
+    c = sweep.run_campaign(spec, runs, workers=2)
+    assert c.finished == runs
     assert c.rows[1]["status"] == "crashed: worker process died on 2 attempt(s) (killed by signal SIGSEGV)"
     assert c.rows[1]["l_rms"] is None and c.rows[1]["seed"] == crash_seed
-    assert [r["status"] for i, r in enumerate(c.rows) if i != 1] == ["ok"] * 3
-    assert c.deaths == [(1, "killed by signal SIGSEGV")] * 2
+    assert [r["status"] for i, r in enumerate(c.rows) if i != 1] == ["ok"] * (runs - 1)
+    alone = [d for d in c.deaths if d[0] == (1,)]
+    assert alone == [((1,), "killed by signal SIGSEGV")] * 2
+    assert len(c.deaths) == (2 if runs == 4 else 4)           # + the group's two deaths
     assert no_children_left()
 
 

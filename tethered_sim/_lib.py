@@ -65,23 +65,49 @@ def build(verbose: bool = False) -> Path:
     if shutil.which(cc) is None:
         raise RuntimeError(f"C compiler {cc!r} not found: install gcc or set CC")
     BUILD.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(suffix=".so", dir=BUILD)
-    os.close(fd)
-    cmd = [cc, *CFLAGS, "-o", tmp, *map(str, _sources()), "-lm"]
-    if verbose:
-        print(" ".join(cmd))
-    try:
-        subprocess.run(cmd, check=True, capture_output=not verbose)
+    with tempfile.TemporaryDirectory(dir=BUILD) as tmpdir:
+        objects = _compile_objects(cc, _sources(), Path(tmpdir), verbose)
+        tmp = Path(tmpdir) / target.name
+        _run([cc, *CFLAGS, "-o", str(tmp), *map(str, objects), "-lm"], verbose)
         os.replace(tmp, target)          # atomic: concurrent builders never see half a file
-    except subprocess.CalledProcessError as err:
-        raise RuntimeError(f"compiling the generated C failed:\n{err.stderr.decode()}") from err
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
     for old in BUILD.glob("libtethered-*.so"):
         if old != target:
             old.unlink(missing_ok=True)
     return target
+
+
+def _run(cmd: list[str], verbose: bool) -> None:
+    if verbose:
+        print(" ".join(cmd))
+    try:
+        subprocess.run(cmd, check=True, capture_output=not verbose)
+    except subprocess.CalledProcessError as err:
+        raise RuntimeError(f"compiling the generated C failed:\n{(err.stderr or b'').decode()}") from err
+
+
+def _compile_objects(cc: str, sources: list[Path], tmpdir: Path, verbose: bool) -> list[Path]:
+    """Compile each source to an object, as many at once as there are CPUs (largest first)."""
+    flags = [f for f in CFLAGS if f != "-shared"]
+    jobs = [(src, tmpdir / (src.stem + ".o")) for src in sorted(sources, key=lambda p: -p.stat().st_size)]
+    pending, running = list(jobs), []
+    width = max(1, os.cpu_count() or 1)
+    try:
+        while pending or running:
+            while pending and len(running) < width:
+                src, obj = pending.pop(0)
+                cmd = [cc, *flags, "-c", "-o", str(obj), str(src)]
+                if verbose:
+                    print(" ".join(cmd))
+                running.append((subprocess.Popen(cmd, stderr=subprocess.PIPE), cmd))
+            proc, cmd = running.pop(0)
+            _, err = proc.communicate()
+            if proc.returncode:
+                raise RuntimeError(f"compiling the generated C failed ({' '.join(cmd)}):\n{err.decode()}")
+    finally:
+        for proc, _ in running:
+            proc.kill()
+            proc.wait()
+    return [obj for _, obj in jobs]
 
 
 @functools.cache
@@ -95,6 +121,14 @@ def function(name: str) -> ca.Function:
     if name not in manifest()["functions"]:
         raise KeyError(f"no generated function {name!r}")
     return ca.external(name, str(build()))
+
+
+@functools.cache
+def cdll():
+    """The compiled library through ctypes (the lane-batched kernels of generated/batch.c)."""
+    import ctypes
+
+    return ctypes.CDLL(str(build()))
 
 
 class FastCall:

@@ -10,6 +10,7 @@ every problem is a one-line ``ConfigError`` naming the dotted key.
 from __future__ import annotations
 
 import copy
+import functools
 import difflib
 import fnmatch
 import importlib
@@ -140,7 +141,12 @@ def default_config_text() -> str:
 
 def default_config() -> dict:
     """The defaults: `default_config_text()` parsed (a fresh dict each call)."""
-    return tomllib.loads(default_config_text())
+    return copy.deepcopy(_parsed_defaults())
+
+
+@functools.cache
+def _parsed_defaults() -> dict:
+    return tomllib.loads(default_config_text())      # parsed once per process (sweeps load many configs)
 
 
 _BARE_KEY = re.compile(r"^[A-Za-z0-9_-]+$")

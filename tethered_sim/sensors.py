@@ -10,6 +10,8 @@ on-board sensor rates are ignored.
 """
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 # (config name, channel count, first channel) in the step's 12-channel layout
@@ -20,32 +22,61 @@ N_CHANNELS = 12
 
 def sample_steps(rate: float, n_steps: int, dt: float) -> np.ndarray:
     """Boolean (n_steps,): True at steps where a sensor of `rate` Hz takes a new sample (step 0 always)."""
+    return _sample_steps(float(rate), int(n_steps), float(dt)).copy()
+
+
+@functools.lru_cache(maxsize=16)
+def _sample_steps(rate: float, n_steps: int, dt: float) -> np.ndarray:
     k = np.arange(n_steps)
     tick = np.floor(k * dt * rate + 1e-9)
     fresh = np.empty(n_steps, dtype=bool)
     fresh[0] = True
     fresh[1:] = tick[1:] > tick[:-1]
+    fresh.flags.writeable = False
     return fresh
+
+
+@functools.lru_cache(maxsize=4)
+def sample_flags(rates: tuple, n_steps: int, dt: float) -> np.ndarray:
+    """Read-only (n_steps, 12) fresh-sample flags of the channels for per-sensor `rates` (SENSORS order)."""
+    fresh = np.zeros((n_steps, N_CHANNELS), dtype=bool)
+    for rate, (_, n, first) in zip(rates, SENSORS):
+        fresh[:, first:first + n] = _sample_steps(float(rate), n_steps, dt)[:, None]
+    fresh.flags.writeable = False
+    return fresh
+
+
+@functools.lru_cache(maxsize=2)
+def _zeros(n_steps: int) -> np.ndarray:
+    z = np.zeros((n_steps, N_CHANNELS))
+    z.flags.writeable = False
+    return z
 
 
 def perturbations(cfg_sensors: dict, n_steps: int, dt: float, seed: int):
     """(errors (n_steps, 12), fresh (n_steps, 12)) for the [sensors] config; reproducible per seed.
 
     Each sensor draws from its own stream (seed, index), so changing one sensor's
-    noise leaves the others' samples unchanged.
+    noise leaves the others' samples unchanged.  Both arrays are read-only (shared
+    between runs when they do not depend on the seed).
     """
+    rates = tuple(float(cfg_sensors[name]["rate"]) for name, _, _ in SENSORS)
+    fresh = sample_flags(rates, int(n_steps), float(dt))
+    if not any(float(cfg_sensors[name]["noise_std"]) > 0 or np.any(cfg_sensors[name]["bias"])
+               for name, _, _ in SENSORS):
+        return _zeros(int(n_steps)), fresh                  # error-free sensors: nothing to draw
     errors = np.zeros((n_steps, N_CHANNELS))
-    fresh = np.zeros((n_steps, N_CHANNELS), dtype=bool)
     for idx, (name, n, first) in enumerate(SENSORS):
         spec = cfg_sensors[name]
-        f = sample_steps(float(spec["rate"]), n_steps, dt)
         std = float(spec["noise_std"])
         if std > 0:                                          # noise-free channels draw nothing
+            f = fresh[:, first]
             rng = np.random.default_rng([int(seed), idx])
             draws = std * rng.standard_normal((int(f.sum()), n))
             errors[:, first:first + n] = draws[np.cumsum(f) - 1]   # zero-order hold between samples
-        errors[:, first:first + n] += np.asarray(spec["bias"], dtype=float)
-        fresh[:, first:first + n] = f[:, None]
+        if np.any(spec["bias"]):
+            errors[:, first:first + n] += np.asarray(spec["bias"], dtype=float)
+    errors.flags.writeable = False
     return errors, fresh
 
 

@@ -19,7 +19,7 @@ from ._lib import FastCall, function, manifest
 from .control import Gains
 from .layout import Params
 from .observer import hgo_gains
-from .platform import make_platform
+from .platform import SampleMemo, make_platform
 from .plant import truth_state
 from .results import LOG_COLUMNS, metrics as compute_metrics
 from .rotations import R_to_quat
@@ -28,6 +28,8 @@ from .trajectory import make_trajectory
 N_X, N_C, N_EXO, N_NOISE, N_PAR, N_LOG, N_FLAGS = 13, 36, 75, 12, 45, 34, 13
 CODE_SLACK, CODE_THRUST, CODE_SINGULAR, CODE_NONFINITE = 1, 2, 4, 8
 PLAN_CHECK_PERIOD = 0.01     # s: the desired trajectory is checked with the flat map at 100 Hz
+# the last exo tables and passed plan checks, reused by runs of the same motion and plan (sweeps)
+_EXO_MEMO, _PLAN_CHECKED = SampleMemo(size=2), SampleMemo(size=4)
 
 
 class InputError(ValueError):
@@ -201,6 +203,17 @@ class Prepared:
         return -(-self.n_steps // self.chunk)
 
 
+def chunk_size() -> int:
+    """Steps per generated chunk call (CHUNK of derivation/step.py)."""
+    return int(manifest()["functions"]["chunk_continuous"]["inputs"][2][1] // N_EXO)
+
+
+def step_name(cfg: dict) -> str:
+    """The generated step a config runs: continuous | sampled, with _baseline for controller.kind baseline."""
+    return (("sampled" if cfg["sim"]["mode"] == "sampled" else "continuous")
+            + ("_baseline" if cfg["controller"]["kind"] == "baseline" else ""))
+
+
 def prepare(cfg: dict) -> Prepared:
     """Sample platform and plan, check the plan with the flat map, build the initial state."""
     sim = cfg["sim"]
@@ -208,7 +221,7 @@ def prepare(cfg: dict) -> Prepared:
     n_steps = int(round(float(sim["duration"]) / dt))
     if n_steps < 1:
         raise InputError(f"sim.duration = {sim['duration']} s is shorter than one step sim.dt = {dt} s")
-    chunk = int(manifest()["functions"]["chunk_continuous"]["inputs"][2][1] // N_EXO)
+    chunk = chunk_size()
     n_pad = -(-n_steps // chunk) * chunk
     nom, tru = nominal_params(cfg), truth_params(cfg)
     platform = make_platform(cfg["platform"])
@@ -219,7 +232,14 @@ def prepare(cfg: dict) -> Prepared:
     # one evaluation at the steps t_k followed by the midpoints t_k + dt/2 (the RK4 stage
     # times): both blocks are contiguous slices of it, as the fast call path needs
     t_all = np.concatenate([t_int, (np.arange(n_pad) + 0.5) * dt])
-    E_all = exo_rows(t_all, platform, trajectory)[0]
+    key = None
+    if platform._memo_key is not None and trajectory.memo_key() is not None:
+        key = (platform._memo_key, trajectory.memo_key())
+    E_all = _EXO_MEMO.get(key, t_all)
+    if E_all is None:                 # a sweep samples the same motion and plan run after run
+        E_all = exo_rows(t_all, platform, trajectory)[0]
+        E_all.flags.writeable = False
+        _EXO_MEMO.put(key, t_all, E_all)
     plat_meas = sensors.platform_errors(cfg["sensors"]["platform"], t_all, sim["seed"], E_all[:, 0:33])
     exact = E_all[: n_pad + 1]
     measured = E_all
@@ -229,22 +249,40 @@ def prepare(cfg: dict) -> Prepared:
             measured[:, 0:33] = truncate_platform(plat_meas, known, columns=33)
     E_int, E_half = measured[: n_pad + 1], measured[n_pad + 1:]
     plan = np.unique(np.r_[np.arange(0, n_steps + 1, max(1, int(round(PLAN_CHECK_PERIOD / dt)))), n_steps])
-    check_plan(exact[plan, 54:75], exact[plan, 0:33], t_int[plan], nom, cfg["limits"])
+    plan_key = None if key is None else (key, tuple(nom.vector()), repr(sorted(cfg["limits"].items())))
+    if _PLAN_CHECKED.get(plan_key, t_int[plan]) is None:
+        check_plan(exact[plan, 54:75], exact[plan, 0:33], t_int[plan], nom, cfg["limits"])
+        _PLAN_CHECKED.put(plan_key, t_int[plan], True)
 
     x0, c0 = initial_state(cfg, exact[0], nom, tru)
     errors, fresh = sensors.perturbations(cfg["sensors"], n_pad, dt, sim["seed"])
     flags, T_c = None, dt
     if sim["mode"] == "sampled":
         n_c = int(round(1.0 / (float(sim["control_rate"]) * dt)))
-        flags = np.zeros((n_pad, N_FLAGS))
-        flags[::n_c, 0] = 1.0
-        flags[:, 1:] = fresh
+        flags = _sample_flags(fresh, n_c)
         T_c = n_c * dt
-    function = ("chunk_sampled" if flags is not None else "chunk_continuous") + (
-        "_baseline" if cfg["controller"]["kind"] == "baseline" else "")
+    function = "chunk_" + step_name(cfg)
     return Prepared(cfg, dt, n_steps, chunk, function,
                     E_int, E_half, errors, flags, T_c, _par_vector(cfg, nom, tru), x0, c0,
                     t_int, tru, nom)
+
+
+def _sample_flags(fresh: np.ndarray, n_c: int) -> np.ndarray:
+    """(n, 13) step flags: controller update every n_c steps | each channel's fresh samples (read-only)."""
+    key = (id(fresh), n_c)
+    hit = _FLAGS_MEMO.get(key)
+    if hit is not None and hit[0] is fresh:       # sensors.sample_flags returns shared arrays
+        return hit[1]
+    flags = np.zeros((len(fresh), N_FLAGS))
+    flags[::n_c, 0] = 1.0
+    flags[:, 1:] = fresh
+    flags.flags.writeable = False
+    _FLAGS_MEMO.clear()
+    _FLAGS_MEMO[key] = (fresh, flags)
+    return flags
+
+
+_FLAGS_MEMO: dict = {}
 
 
 def loop(p: Prepared, progress=None):
@@ -299,7 +337,12 @@ def run_simulation(cfg: dict, case: str = "a", progress=None) -> SimResult:
     p = prepare(cfg)
     t_loop = time.perf_counter()
     logs, codes, diags, stop_code, stop_step = loop(p, progress)
-    loop_time = time.perf_counter() - t_loop
+    return finish(p, logs, diags, stop_code, stop_step, wall0, time.perf_counter() - t_loop)
+
+
+def finish(p: Prepared, logs, diags, stop_code: int, stop_step: int, wall0: float, loop_time: float) -> SimResult:
+    """The result of a run from the loop's step logs (also used by tethered_sim.batch)."""
+    cfg = p.cfg
     # rows before the failing step are finite (the step flags non-finite values); keep its row if finite
     last = stop_step + 1 if stop_code and np.isfinite(logs[stop_step]).all() else stop_step
     log_every = int(cfg["sim"]["log_every"]) or max(1, int(round(0.01 / p.dt)))

@@ -80,6 +80,23 @@ SUMMARY_METRICS = tuple(c for c in METRIC_COLUMNS if c != "stopped_at")
 _SEED_KEY = "sim.seed"
 _DATA_FILES = ("runs.csv", "summary.json", "summary.md")
 MAX_LISTED_FAILURES = 20
+# Runs go to the workers in groups that run on the lane-batched kernels (tethered_sim.batch):
+# a group of at least BATCH_MIN runs (None: half the lanes, below which one-by-one is faster),
+# at most GROUP_MAX runs (None: two waves of lanes).
+BATCH_MIN: int | None = None
+GROUP_MAX: int | None = None
+
+
+def _batch_min() -> int:
+    from .batch import lanes
+
+    return BATCH_MIN if BATCH_MIN is not None else max(2, lanes() // 2)
+
+
+def _group_max() -> int:
+    from .batch import lanes
+
+    return GROUP_MAX if GROUP_MAX is not None else 2 * lanes()
 
 
 class SweepError(ValueError):
@@ -409,14 +426,64 @@ def execute(task: RunTask) -> dict:
         return row
     try:
         result = _simulate(cfg)
-    except ConfigError as exc:
-        row["status"] = f"invalid: {_oneline(exc)}"
+    except Exception as exc:
+        result = exc
+    return _fill_row(row, result)
+
+
+@dataclass(frozen=True)
+class RunGroup:
+    """Runs sent to one worker at once, so they can share the lane-batched kernels."""
+
+    tasks: tuple
+
+    @property
+    def index(self) -> int:
+        return self.tasks[0].index
+
+
+def execute_group(group: RunGroup) -> list[dict]:
+    """Run a group of tasks: lane-batched (tethered_sim.batch) when there are at least BATCH_MIN
+    runs, else one by one; rows in task order, identical either way."""
+    rows, cfgs, pending = [], [], []
+    for task in group.tasks:
+        row = _empty_row(task)
+        rows.append(row)
+        try:
+            cfgs.append(load_config(None, task.sets, task.case))
+            pending.append(row)
+        except ValueError as exc:
+            row["status"] = f"invalid: {_oneline(exc)}"
+    if len(cfgs) >= _batch_min():
+        for pos, result in _simulate_batch(cfgs):
+            _fill_row(pending[pos], result)
+    else:
+        for cfg, row in zip(cfgs, pending):
+            try:
+                result = _simulate(cfg)
+            except Exception as exc:
+                result = exc
+            _fill_row(row, result)
+    return rows
+
+
+def _simulate_batch(cfgs: list):
+    """(position, SimResult or exception) per config (looked up at call time, so tests can substitute it)."""
+    from .batch import run_batch
+
+    return run_batch(cfgs)
+
+
+def _fill_row(row: dict, result) -> dict:
+    """The row of a run from its SimResult, or from the exception that rejected it."""
+    if isinstance(result, ConfigError):
+        row["status"] = f"invalid: {_oneline(result)}"
         return row
-    except ValueError as exc:                 # InputError, SingularityError: rejected before the loop
-        row["status"] = f"infeasible: {_oneline(exc)}"
+    if isinstance(result, ValueError):        # InputError, SingularityError: rejected before the loop
+        row["status"] = f"infeasible: {_oneline(result)}"
         return row
-    except Exception as exc:                  # a bug, but one run must not lose the campaign
-        row["status"] = f"error: {type(exc).__name__}: {_oneline(exc)}"
+    if isinstance(result, Exception):         # a bug, but one run must not lose the campaign
+        row["status"] = f"error: {type(result).__name__}: {_oneline(result)}"
         return row
     m = result.metrics or {}
     errors = m.get("errors") or {}
@@ -429,6 +496,19 @@ def execute(task: RunTask) -> dict:
     row["wall_time"], row["loop_time"] = result.wall_time, m.get("loop_time")
     row["status"] = "ok" if result.status == "ok" else f"stopped: {result.status}"
     return row
+
+
+def make_groups(tasks: list[RunTask], workers: int) -> list:
+    """Tasks in groups of up to GROUP_MAX, at least two per worker; single tasks when groups would be
+    smaller than BATCH_MIN."""
+    per = max(1, min(_group_max(), -(-len(tasks) // max(1, 2 * workers))))
+    if per < _batch_min():
+        return list(tasks)
+    return [RunGroup(tuple(tasks[i:i + per])) for i in range(0, len(tasks), per)]
+
+
+def _execute_any(item) -> object:
+    return execute_group(item) if isinstance(item, RunGroup) else execute(item)
 
 
 def _died_row(task: RunTask, died) -> dict:
@@ -452,7 +532,7 @@ class Campaign:
     rows: list                         # finished rows, sorted by index
     interrupted: bool
     wall_time: float
-    deaths: list                       # (index, detail) of every worker death
+    deaths: list                       # (run indices, detail) of every worker death (a group: all its runs)
     columns: list
 
     @property
@@ -476,20 +556,34 @@ def run_campaign(spec: SweepSpec, runs: int, workers: int = 1, seed: int | None 
     interrupted = False
     eng = make_engine(engine, workers, scheduler, start_method)
     t0 = time.perf_counter()
+
+    def done(row):
+        rows[row["index"]] = row
+        if on_row is not None:
+            on_row(row)
+
     try:
         with eng:
-            for task, outcome in eng.run(execute, tasks):
-                row = _died_row(task, outcome) if isinstance(outcome, WorkerDied) else outcome
-                rows[task.index] = row
-                if on_row is not None:
-                    on_row(row)
+            lost = []                           # groups whose worker died twice: rerun one by one
+            for item, outcome in eng.run(_execute_any, make_groups(tasks, workers)):
+                if isinstance(outcome, WorkerDied):
+                    if isinstance(item, RunGroup):
+                        lost += item.tasks
+                    else:
+                        done(_died_row(item, outcome))
+                    continue
+                for row in (outcome if isinstance(item, RunGroup) else [outcome]):
+                    done(row)
+            for task, outcome in (eng.run(execute, lost) if lost else ()):
+                done(_died_row(task, outcome) if isinstance(outcome, WorkerDied) else outcome)
     except KeyboardInterrupt:
         interrupted = True
     wall = time.perf_counter() - t0
     columns = ["index", "seed", *[v.label for v in spec.varies], "status", *METRIC_COLUMNS]
+    deaths = [(tuple(t.index for t in item.tasks) if isinstance(item, RunGroup) else (item.index,), d)
+              for item, d in eng.deaths]
     return Campaign(spec, campaign_seed, int(runs), engine, int(workers), {t.index: t for t in tasks},
-                    [rows[i] for i in sorted(rows)], interrupted, wall,
-                    [(t.index, d) for t, d in eng.deaths], columns)
+                    [rows[i] for i in sorted(rows)], interrupted, wall, deaths, columns)
 
 
 # --------------------------------------------------------------------------
@@ -553,7 +647,8 @@ def summarize(c: Campaign) -> dict:
         "worst_by": by,
         "worst": [_entry(c, r, by) for r in ranked[: c.spec.worst_count]],
         "failures": [_entry(c, r) for r in failed[:MAX_LISTED_FAILURES]],
-        "worker_deaths": [{"index": i, "seed": c.tasks[i].seed, "detail": d} for i, d in c.deaths],
+        "worker_deaths": [{"runs": list(ix), "seeds": [c.tasks[i].seed for i in ix], "detail": d}
+                          for ix, d in c.deaths],
         "wall_time": c.wall_time,
         "runs_per_second": (c.finished / c.wall_time) if c.wall_time > 0 else None,
         "base": list(c.spec.base),
@@ -603,7 +698,9 @@ def summary_markdown(s: dict) -> str:
                       "  ```sh", f"  {w['command']}", "  ```", ""]
     if s["worker_deaths"]:
         lines += ["## Worker deaths", ""]
-        lines += [f"* run {d['index']} (seed {d['seed']}): {d['detail']}" for d in s["worker_deaths"]]
+        lines += [f"* run{'s' if len(d['runs']) > 1 else ''} {', '.join(map(str, d['runs']))} "
+                  f"(seed{'s' if len(d['runs']) > 1 else ''} {', '.join(map(str, d['seeds']))}"
+                  f"{', one batch' if len(d['runs']) > 1 else ''}): {d['detail']}" for d in s["worker_deaths"]]
         lines.append("")
     return "\n".join(lines)
 

@@ -120,13 +120,18 @@ class Trajectory:
         down = J.smoothstep((tj - p["t_land"]) / p["landing_duration"])
         return p["f_L_low"] + (p["f_L_high"] - p["f_L_low"]) * (up - down)
 
+    def memo_key(self):
+        """What determines the plan (None: do not memoize; a subclass may plan differently)."""
+        if type(self) is not Trajectory:
+            return None
+        return ("trajectory", tuple(sorted((k, repr(v)) for k, v in self.params.items())))
+
     def sample(self, t, platform_sample: PlatformSample) -> DesiredSample:
         """Desired outputs at times t (N,) [s]; ``platform_sample`` must be at the same times."""
         t = np.array(t, dtype=float, ndmin=1)
         if platform_sample.t.shape != t.shape or not np.array_equal(platform_sample.t, t):
             raise ValueError("platform_sample was taken at different times than t")
-        key = (("trajectory", tuple(sorted((k, repr(v)) for k, v in self.params.items())))
-               if type(self) is Trajectory else None)          # a subclass may plan differently
+        key = self.memo_key()
         hit = _PLAN_MEMO.get(key, t)
         if hit is None:
             hit = self._plan(t)
