@@ -119,3 +119,18 @@ def test_platform_measurement_errors_reach_only_the_controller():
     np.testing.assert_allclose(R @ R.transpose(0, 2, 1), np.broadcast_to(np.eye(3), R.shape), atol=1e-12)
     again = prepare(load_config(sets=sets))
     np.testing.assert_array_equal(again.E_half, noisy.E_half)                       # seeded
+
+
+def test_cached_set_up_gives_the_cold_result():
+    """Runs of the same motion and plan share cached set-up (sweeps); a cold run gives the same log."""
+    from tethered_sim import sim
+    cfg = load_config(sets=["sim.duration=1.0", "sim.log_every=1", "sensors.gyroscope.noise_std=0.001"])
+    sim.clear_caches()
+    cold = run_simulation(cfg)
+    warm = run_simulation(cfg)
+    assert sim._EXO_MEMO._items and sim._PLAN_CHECKED._items        # the second run used the caches
+    other = run_simulation(load_config(sets=["sim.duration=1.0", "sim.log_every=1",
+                                             "sensors.gyroscope.noise_std=0.001", "sim.seed=1"]))
+    assert np.array_equal(cold.log, warm.log) and not np.array_equal(cold.log, other.log)
+    sim.clear_caches()
+    assert not sim._EXO_MEMO._items

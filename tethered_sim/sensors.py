@@ -53,6 +53,12 @@ def _zeros(n_steps: int) -> np.ndarray:
     return z
 
 
+def clear_caches() -> None:
+    """Forget the cached sample flags and zero arrays."""
+    for f in (_sample_steps, sample_flags, _zeros):
+        f.cache_clear()
+
+
 def perturbations(cfg_sensors: dict, n_steps: int, dt: float, seed: int):
     """(errors (n_steps, 12), fresh (n_steps, 12)) for the [sensors] config; reproducible per seed.
 

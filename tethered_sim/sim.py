@@ -32,6 +32,17 @@ PLAN_CHECK_PERIOD = 0.01     # s: the desired trajectory is checked with the fla
 _EXO_MEMO, _PLAN_CHECKED = SampleMemo(size=2), SampleMemo(size=4)
 
 
+def clear_caches() -> None:
+    """Forget every per-process cache of set-up work (platform and plan samples, exo tables, plan
+    checks, sensor sample flags): the next run starts cold, and their memory is released."""
+    from . import platform, trajectory
+
+    for memo in (_EXO_MEMO, _PLAN_CHECKED, platform._SAMPLE_MEMO, trajectory._PLAN_MEMO):
+        memo.clear()
+    _FLAGS_MEMO.clear()
+    sensors.clear_caches()
+
+
 class InputError(ValueError):
     """Bad input detected before the loop starts (infeasible plan, inconsistent settings)."""
 
