@@ -33,6 +33,25 @@ def test_cases_report(tmp_path, capsys):
     for f in ("fig3a_tracking.png", "fig3b_estimation.png", "fig3c_case_d.png", "report.md"):
         assert (out / f).stat().st_size > 1000
     assert "claims hold" in capsys.readouterr().out
+    scans = data["scans"]
+    assert len(scans) == len(report.MASS_SCALES) + len(report.NOISE_FACTORS) * len(report.NOISE_CONTROLLERS)
+    exact = next(r for r in scans if r["scan"] == "mass" and r["value"] == 1.0)
+    b_mass_exact = data["runs"]["b_mass_exact"]["figures"]
+    assert exact["status"] == "ok" and exact["position_max"] == b_mass_exact["position_max"]  # the same run
+    assert "## Sensitivity scans" in (out / "report.md").read_text()
     # --check fails exactly when a claim does not hold
     expect = 0 if data["claims_holding"] == data["claims_total"] else 1
-    assert main(["cases", "--out", str(out), "--check"]) == expect
+    assert main(["cases", "--out", str(out), "--check", "--no-scans"]) == expect
+    assert json.loads((out / "report.json").read_text())["scans"] == []
+
+
+def test_scan_settings():
+    rows = report.scan_settings()
+    mass = [r for r in rows if r[0] == "mass"]
+    assert [r[2] for r in mass] == list(report.MASS_SCALES) and all(r[3] == "b" for r in mass)
+    noise = [r for r in rows if r[0] == "noise"]
+    one = [r for r in noise if r[2] == 1]
+    assert len(one) == len(report.NOISE_CONTROLLERS)
+    d, ten = one[0][4], next(r for r in noise if r[2] == 10)[4]
+    assert "sensors.accelerometer.noise_std=0.03" in d and "sensors.accelerometer.noise_std=0.3" in ten
+    assert all("sim.on_slack=continue" in r[4] for r in noise)
