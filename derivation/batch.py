@@ -68,7 +68,8 @@ _SOURCES = {
 _RESULTS = {"x_next": ("state", "X"), "c_next": ("state", "C"),
             "log": ("row", "log"), "code": ("row", "code"), "diag": ("row", "diag")}
 
-HEADER = f"""#include <math.h>
+HEADER = f"""#define _GNU_SOURCE      /* sincos */
+#include <math.h>
 
 #define TSB_LANES {LANES}
 typedef double {PREFIX}vd __attribute__((vector_size(8 * TSB_LANES)));
@@ -84,7 +85,9 @@ static inline {PREFIX}vd {PREFIX}select({PREFIX}vd c, {PREFIX}vd x) {{
 
 
 def _lanewise_helpers(names1: set[str], names2: set[str]) -> str:
-    out = []
+    out = [f"static inline void {PREFIX}sincos({PREFIX}vd a, {PREFIX}vd *s, {PREFIX}vd *c) {{ "
+           f"for (int i = 0; i < TSB_LANES; ++i) {{ double si, co; sincos(a[i], &si, &co); (*s)[i] = si; "
+           f"(*c)[i] = co; }} }}"]
     for f in sorted(names1):
         out.append(f"static inline {PREFIX}vd {PREFIX}{f}({PREFIX}vd a) {{ {PREFIX}vd r; "
                    f"for (int i = 0; i < TSB_LANES; ++i) r[i] = {f}(a[i]); return r; }}")
@@ -111,6 +114,29 @@ def _lanes(fmt: str) -> str:
 def used_libm(f: ca.Function) -> tuple[set[str], set[str]]:
     ids = {f.instruction_id(k) for k in range(f.n_instructions())}
     return {_LANEWISE1[i] for i in ids if i in _LANEWISE1}, {_LANEWISE2[i] for i in ids if i in _LANEWISE2}
+
+
+def sincos_pairs(f: ca.Function) -> dict[int, tuple[int, int]]:
+    """sin and cos of the same value: {first instruction: (pair number, partner instruction)} and
+    {partner: (pair number, first)}, so both come from one sincos call (as GCC merges them in the
+    scalar C; glibc's sincos gives sin's and cos's values)."""
+    pairs: dict[int, tuple[int, int]] = {}
+    n = f.n_instructions()
+    ops = [f.instruction_id(k) for k in range(n)]
+    partner = {ca.OP_SIN: ca.OP_COS, ca.OP_COS: ca.OP_SIN}
+    count = 0
+    for k1 in range(n):
+        if ops[k1] not in partner or k1 in pairs:
+            continue
+        slot = f.instruction_input(k1)[0]
+        for k2 in range(k1, n):
+            if k2 > k1 and ops[k2] == partner[ops[k1]] and f.instruction_input(k2)[0] == slot and k2 not in pairs:
+                pairs[k1], pairs[k2] = (count, k2), (count, k1)
+                count += 1
+                break
+            if ops[k2] not in (ca.OP_OUTPUT,) and f.instruction_output(k2)[0] == slot:
+                break                                  # the value is overwritten: no partner
+    return pairs
 
 
 def kernel(f: ca.Function, name: str) -> str:
@@ -170,9 +196,19 @@ def kernel(f: ca.Function, name: str) -> str:
     for r in out_rows:
         L.append(f"    double *{r}_k[{LANES}] = {{{_lanes('res_' + r + '[{l}] + k * ' + str(size_out[r]))}}};")
     L.append(f"    {PREFIX}vd " + ", ".join(f"w{i}" for i in range(f.sz_w())) + ";")
+    pairs = sincos_pairs(f)
+    if pairs:
+        L.append(f"    {PREFIX}vd " + ", ".join(f"sc{p}_s, sc{p}_c" for p in sorted({v[0] for v in pairs.values()})) + ";")
     for k in range(f.n_instructions()):
         op = f.instruction_id(k)
         i_in, i_out = f.instruction_input(k), f.instruction_output(k)
+        if k in pairs:
+            p, other = pairs[k]
+            which = "s" if op == ca.OP_SIN else "c"
+            if other > k:                              # the first of the pair: one sincos for both
+                L.append(f"    {PREFIX}sincos(w{i_in[0]}, &sc{p}_s, &sc{p}_c);")
+            L.append(f"    w{i_out[0]} = sc{p}_{which};")
+            continue
         if op == ca.OP_INPUT:
             src = _SOURCES[ins[i_in[0]]]
             j = i_in[1]
