@@ -268,6 +268,10 @@ def test_worker_death_is_retried_once(tmp_path, monkeypatch, runs):
     deaths = sweep.summarize(c)["worker_deaths"]
     assert deaths == [{"runs": list(ran_with), "seeds": [c.tasks[i].seed for i in ran_with],
                        "detail": "exit code 3"}]
+    md = sweep.summary_markdown(sweep.summarize(c))
+    listed = ", ".join(map(str, ran_with))
+    assert (f"* runs {listed} (seeds " if len(ran_with) > 1 else f"* run {listed} (seed ") in md
+    assert ("one batch): exit code 3" if len(ran_with) > 1 else "): exit code 3") in md
     assert no_children_left()
 
 
