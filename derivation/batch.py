@@ -25,6 +25,7 @@ others'.
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import casadi as ca
 
@@ -68,7 +69,7 @@ _SOURCES = {
 _RESULTS = {"x_next": ("state", "X"), "c_next": ("state", "C"),
             "log": ("row", "log"), "code": ("row", "code"), "diag": ("row", "diag")}
 
-HEADER = f"""#define _GNU_SOURCE      /* sincos */
+HEADER = f"""#define _GNU_SOURCE      /* sincos (glibc) */
 #include <math.h>
 
 #define TSB_LANES {LANES}
@@ -85,9 +86,15 @@ static inline {PREFIX}vd {PREFIX}select({PREFIX}vd c, {PREFIX}vd x) {{
 
 
 def _lanewise_helpers(names1: set[str], names2: set[str]) -> str:
-    out = [f"static inline void {PREFIX}sincos({PREFIX}vd a, {PREFIX}vd *s, {PREFIX}vd *c) {{ "
-           f"for (int i = 0; i < TSB_LANES; ++i) {{ double si, co; sincos(a[i], &si, &co); (*s)[i] = si; "
-           f"(*c)[i] = co; }} }}"]
+    out = [f"static inline void {PREFIX}sincos({PREFIX}vd a, {PREFIX}vd *s, {PREFIX}vd *c) {{\n"
+           "  for (int i = 0; i < TSB_LANES; ++i) {\n"
+           "#ifdef __GLIBC__\n"
+           "    double si, co; sincos(a[i], &si, &co);\n"
+           "#else\n"
+           "    double si = sin(a[i]), co = cos(a[i]);\n"
+           "#endif\n"
+           "    (*s)[i] = si; (*c)[i] = co;\n"
+           "  }\n}"]
     for f in sorted(names1):
         out.append(f"static inline {PREFIX}vd {PREFIX}{f}({PREFIX}vd a) {{ {PREFIX}vd r; "
                    f"for (int i = 0; i < TSB_LANES; ++i) r[i] = {f}(a[i]); return r; }}")
@@ -266,8 +273,6 @@ def source(functions: dict[str, ca.Function]) -> str:
 
 def write(out_dir, steps: list[ca.Function], stamp: str):
     """generated/batch.c: one kernel per step function step_<name> -> tethered_batch_<name>."""
-    from pathlib import Path
-
     from .codegen import banner
 
     kernels = {f.name()[len("step_"):]: f for f in steps}

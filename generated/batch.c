@@ -1,6 +1,6 @@
 /* GENERATED FILE -- DO NOT EDIT.
  * Generated from derivation/batch.py by `make generate` (python -m derivation.generate).
- * stamp: e9bfe35b99a91dd2 (sympy 1.14.0, casadi 3.8.2)
+ * stamp: 977ddfaec9f885c1 (sympy 1.14.0, casadi 3.8.2)
  * Lane-batched (8 runs per call) kernels tethered_batch_<name> of the step functions
  * below (derivation/step.py); each lane reproduces the scalar step bit for bit:
  *   step_continuous(x[13], c[36], exo_a[75], exo_b[75], exo_c[75], noise[12], par[45], dt[1]) -> (x_next[13], c_next[36], log[34], code[1], diag[6]); 13149 arithmetic ops
@@ -8,7 +8,7 @@
  *   step_continuous_baseline(x[13], c[36], exo_a[75], exo_b[75], exo_c[75], noise[12], par[45], dt[1]) -> (x_next[13], c_next[36], log[34], code[1], diag[6]); 5668 arithmetic ops
  *   step_sampled_baseline(x[13], c[36], exo_a[75], exo_b[75], exo_c[75], noise[12], par[45], dt[1], flags[13], T_c[1]) -> (x_next[13], c_next[36], log[34], code[1], diag[6]); 3513 arithmetic ops
  */
-#define _GNU_SOURCE      /* sincos */
+#define _GNU_SOURCE      /* sincos (glibc) */
 #include <math.h>
 
 #define TSB_LANES 8
@@ -22,7 +22,16 @@ static inline tsb_vd tsb_select(tsb_vd c, tsb_vd x) {
   return (tsb_vd)((tsb_vl)x & (c != 0.));
 }
 
-static inline void tsb_sincos(tsb_vd a, tsb_vd *s, tsb_vd *c) { for (int i = 0; i < TSB_LANES; ++i) { double si, co; sincos(a[i], &si, &co); (*s)[i] = si; (*c)[i] = co; } }
+static inline void tsb_sincos(tsb_vd a, tsb_vd *s, tsb_vd *c) {
+  for (int i = 0; i < TSB_LANES; ++i) {
+#ifdef __GLIBC__
+    double si, co; sincos(a[i], &si, &co);
+#else
+    double si = sin(a[i]), co = cos(a[i]);
+#endif
+    (*s)[i] = si; (*c)[i] = co;
+  }
+}
 static inline tsb_vd tsb_cos(tsb_vd a) { tsb_vd r; for (int i = 0; i < TSB_LANES; ++i) r[i] = cos(a[i]); return r; }
 static inline tsb_vd tsb_fabs(tsb_vd a) { tsb_vd r; for (int i = 0; i < TSB_LANES; ++i) r[i] = fabs(a[i]); return r; }
 static inline tsb_vd tsb_sin(tsb_vd a) { tsb_vd r; for (int i = 0; i < TSB_LANES; ++i) r[i] = sin(a[i]); return r; }

@@ -111,3 +111,21 @@ def test_sweep_rows_equal_one_by_one_rows(tmp_path):
     strip = [{k: v for k, v in r.items() if k not in sweep.TIME_COLUMNS} for r in grouped.rows]
     assert strip == [{k: v for k, v in r.items() if k not in sweep.TIME_COLUMNS} for r in single.rows]
     assert len({r["l_rms"] for r in grouped.rows}) == 12
+
+
+def test_a_failing_result_is_that_runs_outcome(monkeypatch):
+    """A bug while computing one run's results does not lose the other lanes' runs."""
+    cfgs = [load_config(None, SHORT + [f"sim.seed={s}", f"sim.duration={1.0 + 0.1 * s}"], "d") for s in range(5)]
+    real = sim.finish
+
+    def finish(p, *args):
+        if p.cfg["sim"]["seed"] == 2:
+            raise RuntimeError("broken metrics")
+        return real(p, *args)
+
+    monkeypatch.setattr(sim, "finish", finish)
+    got = dict(batch.run_batch(cfgs))
+    assert isinstance(got[2], RuntimeError)
+    for i in (0, 1, 3, 4):
+        monkeypatch.setattr(sim, "finish", real)
+        same_result(got[i], run_simulation(cfgs[i]))

@@ -28,6 +28,7 @@ _IN_ROWS = ("exo_int", "exo_half", "noise", "flags")     # per-run inputs, one r
 _ROW_SIZE = {"exo_int": sim.N_EXO, "exo_half": sim.N_EXO, "noise": sim.N_NOISE, "flags": sim.N_FLAGS,
              "log": sim.N_LOG}
 
+
 @functools.cache
 def lanes() -> int:
     """Runs per kernel call (LANES of derivation/batch.py)."""
@@ -50,20 +51,22 @@ class _Lane:
         self.index, self.p, self.wall0, self.k = index, p, wall0, 0
         self.t_loop = time.perf_counter()
         self.log = np.empty((p.n_chunks * p.chunk, sim.N_LOG))
-        self.diag = np.zeros((p.n_steps + 1, 6))        # only the stop step's row is read
         rows = {"exo_int": p.E_int, "exo_half": p.E_half, "noise": p.errors, "flags": p.flags, "log": self.log}
         self.base = {k: (a.ctypes.data if a is not None else 0) for k, a in rows.items()}
 
-    def finish(self, stop_code: int, stop_step: int, diag_row=None) -> sim.SimResult:
-        if diag_row is not None:
-            self.diag[stop_step] = diag_row
-        return sim.finish(self.p, self.log, self.diag, stop_code, stop_step,
-                          self.wall0, time.perf_counter() - self.t_loop)
+    def finish(self, stop_code: int, stop_step: int, stop_diag=None) -> sim.SimResult | Exception:
+        """The run's result; an exception in the results (a bug) is this run's outcome, not the batch's."""
+        try:
+            return sim.finish(self.p, self.log, stop_diag, stop_code, stop_step,
+                              self.wall0, time.perf_counter() - self.t_loop)
+        except Exception as exc:
+            return exc
 
 
 def run_batch(cfgs: Iterable[dict]) -> Iterator[tuple[int, sim.SimResult | Exception]]:
     """Run validated configs; yields (position, SimResult) as runs end, or (position, exception)
-    for a run rejected before its loop (InputError, SingularityError, ...: what run_simulation raises).
+    for a run rejected before its loop (InputError, SingularityError, ...: what run_simulation raises)
+    or whose results could not be computed.
 
     Configs that need different kernels (mode, controller kind) run one kernel group after another.
     """
@@ -149,7 +152,7 @@ def _run_group(step: str, queue: deque) -> Iterator[tuple[int, sim.SimResult | E
             i = int(np.flatnonzero(code[l])[0])
             if r.k + i < r.p.n_steps:                 # padding steps past the end are ignored
                 stopped.add(l)
-                yield r.index, r.finish(int(code[l, i]), r.k + i, diag[l, i])
+                yield r.index, r.finish(int(code[l, i]), r.k + i, diag[l, i].copy())
         for l, r in enumerate(lane):
             if r is None:
                 continue

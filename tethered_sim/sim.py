@@ -348,18 +348,20 @@ def run_simulation(cfg: dict, case: str = "a", progress=None) -> SimResult:
     p = prepare(cfg)
     t_loop = time.perf_counter()
     logs, codes, diags, stop_code, stop_step = loop(p, progress)
-    return finish(p, logs, diags, stop_code, stop_step, wall0, time.perf_counter() - t_loop)
+    return finish(p, logs, diags[stop_step] if stop_code else None, stop_code, stop_step, wall0,
+                  time.perf_counter() - t_loop)
 
 
-def finish(p: Prepared, logs, diags, stop_code: int, stop_step: int, wall0: float, loop_time: float) -> SimResult:
-    """The result of a run from the loop's step logs (also used by tethered_sim.batch)."""
+def finish(p: Prepared, logs, stop_diag, stop_code: int, stop_step: int, wall0: float, loop_time: float) -> SimResult:
+    """The result of a run from the loop's step logs and, if it stopped, the diagnostics of its stop
+    step (also used by tethered_sim.batch)."""
     cfg = p.cfg
     # rows before the failing step are finite (the step flags non-finite values); keep its row if finite
     last = stop_step + 1 if stop_code and np.isfinite(logs[stop_step]).all() else stop_step
     log_every = int(cfg["sim"]["log_every"]) or max(1, int(round(0.01 / p.dt)))
     rows = np.arange(0, last, log_every)
     log = assemble_log(p.t[rows], logs[rows], p.E_int[rows])
-    status = "ok" if not stop_code else _status(stop_code, diags[stop_step], p.t[stop_step])
+    status = "ok" if not stop_code else _status(stop_code, stop_diag, p.t[stop_step])
     m = compute_metrics(log, settle_time=cfg["metrics"]["settle_time"],
                         observer_tolerance=cfg["metrics"]["observer_tolerance"])
     wall = time.perf_counter() - wall0
