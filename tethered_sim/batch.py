@@ -45,10 +45,10 @@ def _kernel(step: str):
 
 
 class _Lane:
-    """One run on a lane: its prepared inputs, its log buffer, its progress."""
+    """One run on a lane: its prepared inputs and its log buffer (its progress: step_k of the lane)."""
 
     def __init__(self, index: int, p: sim.Prepared, wall0: float):
-        self.index, self.p, self.wall0, self.k = index, p, wall0, 0
+        self.index, self.p, self.wall0 = index, p, wall0
         self.t_loop = time.perf_counter()
         self.log = np.empty((p.n_chunks * p.chunk, sim.N_LOG))
         rows = {"exo_int": p.E_int, "exo_half": p.E_half, "noise": p.errors, "flags": p.flags, "log": self.log}
@@ -143,22 +143,21 @@ def _run_group(step: str, queue: deque) -> Iterator[tuple[int, sim.SimResult | E
             np.add(base[k], step_k * stride[k], out=ptr[k])
         np.add(base["log"], step_k * log_stride, out=ptr["log"])
         fn(*args)
-        step_k += np.uint64(chunk)
         stopped = set()
         for l in np.flatnonzero(code.any(axis=1)).tolist():
             r = lane[l]
             if r is None:
                 continue
-            i = int(np.flatnonzero(code[l])[0])
-            if r.k + i < r.p.n_steps:                 # padding steps past the end are ignored
+            i, k0 = int(np.flatnonzero(code[l])[0]), int(step_k[l])
+            if k0 + i < r.p.n_steps:                  # padding steps past the end are ignored
                 stopped.add(l)
-                yield r.index, r.finish(int(code[l, i]), r.k + i, diag[l, i].copy())
+                yield r.index, r.finish(int(code[l, i]), k0 + i, diag[l, i].copy())
+        step_k += np.uint64(chunk)
         for l, r in enumerate(lane):
             if r is None:
                 continue
-            r.k += chunk
             if l not in stopped:
-                if r.k < r.p.n_steps:
+                if int(step_k[l]) < r.p.n_steps:
                     continue
                 yield r.index, r.finish(0, r.p.n_steps)
             lane[l] = take(l)

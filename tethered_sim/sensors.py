@@ -36,6 +36,11 @@ def _sample_steps(rate: float, n_steps: int, dt: float) -> np.ndarray:
     return fresh
 
 
+def rates(cfg_sensors: dict) -> tuple:
+    """Sampling rates [Hz] of the sensors, in SENSORS order (the key of sample_flags)."""
+    return tuple(float(cfg_sensors[name]["rate"]) for name, _, _ in SENSORS)
+
+
 @functools.lru_cache(maxsize=4)
 def sample_flags(rates: tuple, n_steps: int, dt: float) -> np.ndarray:
     """Read-only (n_steps, 12) fresh-sample flags of the channels for per-sensor `rates` (SENSORS order)."""
@@ -66,8 +71,7 @@ def perturbations(cfg_sensors: dict, n_steps: int, dt: float, seed: int):
     noise leaves the others' samples unchanged.  Both arrays are read-only (shared
     between runs when they do not depend on the seed).
     """
-    rates = tuple(float(cfg_sensors[name]["rate"]) for name, _, _ in SENSORS)
-    fresh = sample_flags(rates, int(n_steps), float(dt))
+    fresh = sample_flags(rates(cfg_sensors), int(n_steps), float(dt))
     if not any(float(cfg_sensors[name]["noise_std"]) > 0 or np.any(cfg_sensors[name]["bias"])
                for name, _, _ in SENSORS):
         return _zeros(int(n_steps)), fresh                  # error-free sensors: nothing to draw

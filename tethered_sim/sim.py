@@ -9,6 +9,7 @@ Layouts are those of derivation/step.py.
 """
 from __future__ import annotations
 
+import functools
 import time
 from dataclasses import dataclass
 
@@ -39,7 +40,7 @@ def clear_caches() -> None:
 
     for memo in (_EXO_MEMO, _PLAN_CHECKED, platform._SAMPLE_MEMO, trajectory._PLAN_MEMO):
         memo.clear()
-    _FLAGS_MEMO.clear()
+    _step_flags.cache_clear()
     sensors.clear_caches()
 
 
@@ -266,11 +267,11 @@ def prepare(cfg: dict) -> Prepared:
         _PLAN_CHECKED.put(plan_key, t_int[plan], True)
 
     x0, c0 = initial_state(cfg, exact[0], nom, tru)
-    errors, fresh = sensors.perturbations(cfg["sensors"], n_pad, dt, sim["seed"])
+    errors, _ = sensors.perturbations(cfg["sensors"], n_pad, dt, sim["seed"])
     flags, T_c = None, dt
     if sim["mode"] == "sampled":
         n_c = int(round(1.0 / (float(sim["control_rate"]) * dt)))
-        flags = _sample_flags(fresh, n_c)
+        flags = _step_flags(sensors.rates(cfg["sensors"]), n_pad, float(dt), n_c)
         T_c = n_c * dt
     function = "chunk_" + step_name(cfg)
     return Prepared(cfg, dt, n_steps, chunk, function,
@@ -278,22 +279,14 @@ def prepare(cfg: dict) -> Prepared:
                     t_int, tru, nom)
 
 
-def _sample_flags(fresh: np.ndarray, n_c: int) -> np.ndarray:
-    """(n, 13) step flags: controller update every n_c steps | each channel's fresh samples (read-only)."""
-    key = (id(fresh), n_c)
-    hit = _FLAGS_MEMO.get(key)
-    if hit is not None and hit[0] is fresh:       # sensors.sample_flags returns shared arrays
-        return hit[1]
-    flags = np.zeros((len(fresh), N_FLAGS))
+@functools.lru_cache(maxsize=4)
+def _step_flags(rates: tuple, n_steps: int, dt: float, n_c: int) -> np.ndarray:
+    """(n, 13) step flags, read-only: controller update every n_c steps | each channel's fresh samples."""
+    flags = np.zeros((n_steps, N_FLAGS))
     flags[::n_c, 0] = 1.0
-    flags[:, 1:] = fresh
+    flags[:, 1:] = sensors.sample_flags(rates, n_steps, dt)
     flags.flags.writeable = False
-    _FLAGS_MEMO.clear()
-    _FLAGS_MEMO[key] = (fresh, flags)
     return flags
-
-
-_FLAGS_MEMO: dict = {}
 
 
 def loop(p: Prepared, progress=None):

@@ -424,11 +424,15 @@ def execute(task: RunTask) -> dict:
     except ValueError as exc:
         row["status"] = f"invalid: {_oneline(exc)}"
         return row
+    return _fill_row(row, _outcome(cfg))
+
+
+def _outcome(cfg: dict):
+    """The SimResult of one run, or the exception that stopped it (a failed run never raises)."""
     try:
-        result = _simulate(cfg)
+        return _simulate(cfg)
     except Exception as exc:
-        result = exc
-    return _fill_row(row, result)
+        return exc
 
 
 @dataclass(frozen=True)
@@ -459,11 +463,7 @@ def execute_group(group: RunGroup) -> list[dict]:
             _fill_row(pending[pos], result)
     else:
         for cfg, row in zip(cfgs, pending):
-            try:
-                result = _simulate(cfg)
-            except Exception as exc:
-                result = exc
-            _fill_row(row, result)
+            _fill_row(row, _outcome(cfg))
     return rows
 
 
