@@ -34,7 +34,12 @@ def test_cases_report(tmp_path, capsys):
         assert (out / f).stat().st_size > 1000
     assert "claims hold" in capsys.readouterr().out
     scans = data["scans"]
-    assert len(scans) == len(report.MASS_SCALES) + len(report.NOISE_FACTORS) * len(report.NOISE_CONTROLLERS)
+    assert len(scans) == (len(report.MASS_SCALES) + len(report.NOISE_FACTORS) * len(report.NOISE_CONTROLLERS)
+                          + len(report.CAUSES))
+    # b with state feedback: the tension bias is the one the law's model predicts for the mass error
+    b_state = next(r for r in scans if r["scan"] == "cause" and r["value"] == "b" and r["label"].startswith("state"))
+    assert b_state["status"] == "ok"
+    assert b_state["tension_max"] == pytest.approx(report.tension_bias_prediction(), rel=0.1)
     exact = next(r for r in scans if r["scan"] == "mass" and r["value"] == 1.0)
     b_mass_exact = data["runs"]["b_mass_exact"]["figures"]
     assert exact["status"] == "ok" and exact["position_max"] == b_mass_exact["position_max"]  # the same run
@@ -55,3 +60,14 @@ def test_scan_settings():
     d, ten = one[0][4], next(r for r in noise if r[2] == 10)[4]
     assert "sensors.accelerometer.noise_std=0.03" in d and "sensors.accelerometer.noise_std=0.3" in ten
     assert all("sim.on_slack=continue" in r[4] for r in noise)
+
+
+def test_cause_settings_change_one_thing():
+    causes = [r for r in report.scan_settings() if r[0] == "cause"]
+    assert len(causes) == len(report.CAUSES) and {r[2] for r in causes} == {"b", "c", "e"}
+    assert all(r[3] == r[2] for r in causes)   # each isolates a cause within its own case
+
+
+def test_tension_bias_prediction():
+    # m_R = 1 kg, J_W_bar = 0.15 / 0.2^2 = 3.75 kg, 5 % mass error: 3.75 / 4.75 * 9.81 * 0.05
+    assert report.tension_bias_prediction() == pytest.approx(3.75 / 4.75 * 9.81 * 0.05, rel=1e-12)

@@ -210,6 +210,11 @@ _SAMPLE_ARRAYS = ("p", "p_dot", "p_ddot", "R", "v", "w", "yaw")
 _SAMPLE_MEMO = SampleMemo()
 
 
+def clear_caches() -> None:
+    """Forget the cached platform samples (the next sample recomputes its jets)."""
+    _SAMPLE_MEMO.clear()
+
+
 def _memo_key(kind: str, params: Mapping):
     return (kind, tuple(sorted((k, repr(v)) for k, v in params.items())))   # repr: -0.0 != 0.0
 

@@ -55,6 +55,24 @@ NOISE_FACTORS = (1, 2, 5, 10, 20, 50)
 NOISE_CONTROLLERS = (("ours (case d)", "d", []),
                      ("baseline, high gains", "f", ["controller.baseline_gains=high"]),
                      ("baseline, lowered gains", "f", ["controller.baseline_gains=low"]))
+#: One-factor changes that isolate the cause of a failing claim: (claim, what changes, case, --set items).
+CAUSES = (
+    ("b", "state feedback (no observer, no W_R)", "b", ["sim.feedback='state'"]),
+    ("b", "state feedback, only m_R off (J_R, r_W, J_W exact)", "b",
+     ["sim.feedback='state'", "truth.J_R_scale=1.0", "truth.r_W_scale=1.0", "truth.J_W_scale=1.0"]),
+    ("b", "observer, only m_R off (J_R, r_W, J_W exact)", "b",
+     ["truth.J_R_scale=1.0", "truth.r_W_scale=1.0", "truth.J_W_scale=1.0"]),
+    ("c", "state feedback (no observer)", "c", ["sim.feedback='state'"]),
+    ("c", "road without bumps", "c", ["platform.road.bump_amplitude=0.0"]),
+    ("c", "road without bumps and roll", "c", ["platform.road.bump_amplitude=0.0", "platform.road.roll_amplitude=0.0"]),
+    ("c", "straight flat road (no platform accelerations)", "c",
+     ["platform.road.bump_amplitude=0.0", "platform.road.roll_amplitude=0.0", "platform.road.turn_amplitude=0.0",
+      "platform.road.slope_amplitude=0.0"]),
+    ("e", "state feedback (no observer)", "e", ["sim.feedback='state'"]),
+    ("e", "offset 1 cm", "e", ["vehicle.link_offset=[0.0, 0.0, -0.01]"]),
+    ("e", "offset 2 cm", "e", ["vehicle.link_offset=[0.0, 0.0, -0.02]"]),
+    ("e", "integral term on (as in case b)", "e", ["controller.integral=true"]),
+)
 
 
 def scan_settings() -> list[tuple[str, str, object, str, list]]:
@@ -67,6 +85,7 @@ def scan_settings() -> list[tuple[str, str, object, str, list]]:
                  for k, v in spec.items() if k.endswith("noise_std")]
         for label, case, sets in NOISE_CONTROLLERS:
             out.append(("noise", label, factor, case, noise + sets + ["sim.on_slack=continue"]))
+    out += [("cause", label, claim, case, sets) for claim, label, case, sets in CAUSES]
     return out
 
 
@@ -108,8 +127,34 @@ def scans_markdown(rows: list[dict]) -> list[str]:
     for r in (r for r in rows if r["scan"] == "noise"):
         lines.append(f"| {r['value']} | {r['label']} | {r['status']} | {_fmt(r.get('position_rms'))} | "
                      f"{_fmt(r.get('position_max'))} | {_fmt(r.get('min_f_L'))} |")
+    causes = [r for r in rows if r["scan"] == "cause"]
+    if causes:
+        lines += ["", "One change at a time to a failing case, to isolate what causes the failure "
+                  "(errors after settling as in the claims). How to read them: state-feedback rows separate "
+                  "the law from the observer; in c, the road rows remove the platform accelerations the "
+                  "controller is told are zero, one kind at a time (the straight flat road leaves none, so "
+                  "c becomes case a); in e, the offset rows show how the error scales with the offset.", "",
+                  "| claim | change | status | pos. RMS [m] | pos. max [m] | f_L max err. [N] | min f_L [N] |",
+                  "|---|---|---|---|---|---|---|"]
+        for r in causes:
+            lines.append(f"| {r['value']} | {r['label']} | {r['status']} | {_fmt(r.get('position_rms'))} | "
+                         f"{_fmt(r.get('position_max'))} | {_fmt(r.get('tension_max'))} | {_fmt(r.get('min_f_L'))} |")
+        lines += ["", f"For b: in hover on a vertical link the law's model gives f_L = (J_W_bar (f_R - m_R g) - "
+                  f"m_R tau_W_bar) / (m_R + J_W_bar), so a mass error biases the tension it tracks by "
+                  f"J_W_bar / (m_R + J_W_bar) g |dm| = {tension_bias_prediction():.3g} N with the mass of case b, "
+                  "whatever the observer (compare the state-feedback rows)."]
     lines.append("")
     return lines
+
+
+def tension_bias_prediction(case: str = "b") -> float:
+    """Tension bias [N] of the law's model from the vehicle-mass error of `case` (hover, vertical link)."""
+    from .config import load_config
+
+    cfg = load_config(case=case)
+    m, g = cfg["vehicle"]["m_R"], cfg["environment"]["g"]
+    J_bar = cfg["winch"]["J_W"] / cfg["winch"]["r_W"] ** 2
+    return J_bar / (m + J_bar) * g * abs(cfg["truth"]["m_R_scale"] - 1.0) * m
 
 
 def position_error(log, which="desired"):

@@ -38,10 +38,11 @@ def clear_caches() -> None:
     checks, sensor sample flags): the next run starts cold, and their memory is released."""
     from . import platform, trajectory
 
-    for memo in (_EXO_MEMO, _PLAN_CHECKED, platform._SAMPLE_MEMO, trajectory._PLAN_MEMO):
-        memo.clear()
+    _EXO_MEMO.clear()
+    _PLAN_CHECKED.clear()
     _step_flags.cache_clear()
-    sensors.clear_caches()
+    for module in (platform, trajectory, sensors):
+        module.clear_caches()
 
 
 class InputError(ValueError):

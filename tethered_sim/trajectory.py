@@ -57,6 +57,11 @@ SAMPLE_BLOCK = 8192  # samples per block in Trajectory.sample (performance only)
 _PLAN_MEMO = SampleMemo()  # the last plans sampled (a sweep repeats the same plan on the same grid)
 
 
+def clear_caches() -> None:
+    """Forget the cached plan samples."""
+    _PLAN_MEMO.clear()
+
+
 class TrajectoryConfigError(ValueError):
     """Invalid [trajectory] table; ``keys`` names the offending entries."""
 
