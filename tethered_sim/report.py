@@ -355,9 +355,8 @@ def plot_tracking(runs: dict, path: Path) -> None:
 
 def plot_estimation(runs: dict, path: Path) -> None:
     """Fig. 3b: observer estimation errors per case."""
-    rows = [(y, u, f"|{y} est. err.|") for y, u in (("l", "m"), ("phi", "rad"), ("delta", "rad"),
-                                                    ("l_dot", "m/s"), ("phi_dot", "rad/s"),
-                                                    ("delta_dot", "rad/s"), ("f_L", "N"))]
+    rows = [(y, u, y) for y, u in (("l", "m"), ("phi", "rad"), ("delta", "rad"), ("l_dot", "m/s"),
+                                   ("phi_dot", "rad/s"), ("delta_dot", "rad/s"), ("f_L", "N"))]
     _plot_abs_errors(runs, rows, lambda log, y: error(log, y + "_hat", y),
                      "Fig. 3b: estimation errors |estimate - truth| per case (f_L estimate: w_8)", path)
 
