@@ -62,7 +62,7 @@ def test_scan_settings():
     assert all("sim.on_slack=continue" in r[4] for r in noise)
 
 
-def test_cause_settings_change_one_thing():
+def test_cause_settings_stay_in_their_case():
     causes = [r for r in report.scan_settings() if r[0] == "cause"]
     assert len(causes) == len(report.CAUSES) and {r[2] for r in causes} == {"b", "c", "e"}
     assert all(r[3] == r[2] for r in causes)   # each isolates a cause within its own case
