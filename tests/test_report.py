@@ -62,10 +62,14 @@ def test_scan_settings():
     assert all("sim.on_slack=continue" in r[4] for r in noise)
 
 
-def test_cause_settings_stay_in_their_case():
+def test_cause_settings_are_valid_configs():
+    from tethered_sim.config import load_config
+
     causes = [r for r in report.scan_settings() if r[0] == "cause"]
-    assert len(causes) == len(report.CAUSES) and {r[2] for r in causes} == {"b", "c", "e"}
-    assert all(r[3] == r[2] for r in causes)   # each isolates a cause within its own case
+    assert len(causes) == len(report.CAUSES) and {r[3] for r in causes} == {"b", "c", "e"}
+    for _, label, _, case, sets in causes:
+        cfg = load_config(sets=sets, case=case)          # raises on a misspelled key
+        assert cfg != load_config(case=case), label     # and changes something
 
 
 def test_tension_bias_prediction():

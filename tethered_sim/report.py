@@ -55,23 +55,23 @@ NOISE_FACTORS = (1, 2, 5, 10, 20, 50)
 NOISE_CONTROLLERS = (("ours (case d)", "d", []),
                      ("baseline, high gains", "f", ["controller.baseline_gains=high"]),
                      ("baseline, lowered gains", "f", ["controller.baseline_gains=low"]))
-#: One-factor changes that isolate the cause of a failing claim: (claim, what changes, case, --set items).
+_STATE = ["sim.feedback='state'"]
+_ONLY_MASS_OFF = ["truth.J_R_scale=1.0", "truth.r_W_scale=1.0", "truth.J_W_scale=1.0"]
+_SMOOTH_ROAD = ["platform.road.bump_amplitude=0.0", "platform.road.roll_amplitude=0.0"]
+_FLAT_ROAD = _SMOOTH_ROAD + ["platform.road.turn_amplitude=0.0", "platform.road.slope_amplitude=0.0"]
+#: One-factor changes that isolate the cause of a failing claim: (case, what changes, --set items).
 CAUSES = (
-    ("b", "state feedback (no observer, no W_R)", "b", ["sim.feedback='state'"]),
-    ("b", "state feedback, only m_R off (J_R, r_W, J_W exact)", "b",
-     ["sim.feedback='state'", "truth.J_R_scale=1.0", "truth.r_W_scale=1.0", "truth.J_W_scale=1.0"]),
-    ("b", "observer, only m_R off (J_R, r_W, J_W exact)", "b",
-     ["truth.J_R_scale=1.0", "truth.r_W_scale=1.0", "truth.J_W_scale=1.0"]),
-    ("c", "state feedback (no observer)", "c", ["sim.feedback='state'"]),
-    ("c", "road without bumps", "c", ["platform.road.bump_amplitude=0.0"]),
-    ("c", "road without bumps and roll", "c", ["platform.road.bump_amplitude=0.0", "platform.road.roll_amplitude=0.0"]),
-    ("c", "straight flat road (no platform accelerations)", "c",
-     ["platform.road.bump_amplitude=0.0", "platform.road.roll_amplitude=0.0", "platform.road.turn_amplitude=0.0",
-      "platform.road.slope_amplitude=0.0"]),
-    ("e", "state feedback (no observer)", "e", ["sim.feedback='state'"]),
-    ("e", "offset 1 cm", "e", ["vehicle.link_offset=[0.0, 0.0, -0.01]"]),
-    ("e", "offset 2 cm", "e", ["vehicle.link_offset=[0.0, 0.0, -0.02]"]),
-    ("e", "integral term on (as in case b)", "e", ["controller.integral=true"]),
+    ("b", "state feedback (no observer, no W_R)", _STATE),
+    ("b", "state feedback, only m_R off (J_R, r_W, J_W exact)", _STATE + _ONLY_MASS_OFF),
+    ("b", "observer, only m_R off (J_R, r_W, J_W exact)", _ONLY_MASS_OFF),
+    ("c", "state feedback (no observer)", _STATE),
+    ("c", "road without bumps", _SMOOTH_ROAD[:1]),
+    ("c", "road without bumps and roll", _SMOOTH_ROAD),
+    ("c", "straight flat road (no platform accelerations)", _FLAT_ROAD),
+    ("e", "state feedback (no observer)", _STATE),
+    ("e", "offset 1 cm", ["vehicle.link_offset=[0.0, 0.0, -0.01]"]),
+    ("e", "offset 2 cm", ["vehicle.link_offset=[0.0, 0.0, -0.02]"]),
+    ("e", "integral term on (as in case b)", ["controller.integral=true"]),
 )
 
 
@@ -85,7 +85,7 @@ def scan_settings() -> list[tuple[str, str, object, str, list]]:
                  for k, v in spec.items() if k.endswith("noise_std")]
         for label, case, sets in NOISE_CONTROLLERS:
             out.append(("noise", label, factor, case, noise + sets + ["sim.on_slack=continue"]))
-    out += [("cause", label, claim, case, sets) for claim, label, case, sets in CAUSES]
+    out += [("cause", label, case, case, sets) for case, label, sets in CAUSES]
     return out
 
 
