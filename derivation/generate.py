@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-from . import baseline, batch, decoupling, flatness, layout, observer, step, truth
+from . import baseline, batch, decoupling, flatness, layout, observer, step, tether, truth
 from .codegen import CSE, arithmetic_ops, source_stamp, sx_function, write_c
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -49,6 +49,8 @@ def specs() -> dict[str, Spec]:
     a = A.inputs
     T = truth.derive()
     t = T.inputs
+    Ta = truth.derive(extended=True)
+    ta = Ta.inputs
     Rl = truth.derive_relative()
     r = Rl.inputs
     out = [
@@ -71,6 +73,11 @@ def specs() -> dict[str, Spec]:
              [("x", t["x"]), ("u", t["u"]), ("platform_w", t["platform"]), ("params_t", t["params"])],
              [("x_dot", T.x_dot), ("f_L", [T.f_L]), ("acc", list(T.acc)), ("l", [T.l]),
               ("l_dot", [T.l_dot])]),
+        Spec("truth", "truth_air", Ta.P,
+             [("x", ta["x"]), ("u", ta["u"]), ("platform_w", ta["platform"]), ("params_t", ta["params"]),
+              ("F_air", ta["air"])],
+             [("x_dot", Ta.x_dot), ("f_L", [Ta.f_L]), ("acc", list(Ta.acc)), ("l", [Ta.l]),
+              ("l_dot", [Ta.l_dot])]),
         Spec("truth", "relative", Rl.P,
              [("x", r["x"]), ("p_C", r["p_C"]), ("p_C_dot", r["p_C_dot"]), ("R_C", r["R_C"]),
               ("w_C", r["w_C"]), ("o", r["o"])],
@@ -120,9 +127,10 @@ def build_functions() -> dict[str, list[ca.Function]]:
         "model": [fn["model"]],
         "flatness": [fn["flatness"]],
         "observer": [fn["attitude"], fn["observer_rhs"]],
-        "truth": [fn["truth"], fn["relative"]],
+        "truth": [fn["truth"], fn["relative"], fn["truth_air"], tether.segments_function()],
         "baseline": [fn["baseline"]],
-        "step": step.build(fn),
+        "step": step.build(fn, (step.RigidTruth,)),
+        "truths": step.build(fn, step.NEW_TRUTHS),       # the truth models of derivation/truths.py
     }
 
 
@@ -139,7 +147,10 @@ def _layouts_of(f: ca.Function) -> dict:
             ([f.name_in(i) for i in range(f.n_in())], [f.nnz_in(i) for i in range(f.n_in())], ("x", "c")),
             ([f.name_out(i) for i in range(f.n_out())], [f.nnz_out(i) for i in range(f.n_out())], ())):
         for name, size in zip(names, sizes):
-            lay = step.STEP_LAYOUTS[f.name()].get(name) if per_step else by_name.get(name)
+            if per_step:
+                lay = step.STEP_LAYOUTS[f.name()].get(name)
+            else:
+                lay = step.PART_LAYOUTS.get(f.name(), {}).get(name, by_name.get(name))
             if lay is None:
                 continue
             rows = step.CHUNK if chunk and name not in carried else 1   # a chunk carries x, c, stacks the rest
@@ -161,7 +172,8 @@ def manifest(groups: dict[str, list[ca.Function]], stamp: str) -> dict:
                 "arithmetic_ops": arithmetic_ops(f),
             }
     return {"stamp": stamp, "functions": funcs, **layout.manifest_entry(),
-            "constants": {"chunk": step.CHUNK, "lanes": batch.LANES}}
+            "constants": {"chunk": step.CHUNK, "lanes": batch.LANES,
+                                                               "n_segments": layout.N_SEGMENTS}}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -172,7 +184,7 @@ def main(argv: list[str] | None = None) -> int:
     groups = build_functions()
     for module, fs in groups.items():
         write_c(out, module, fs, stamp)
-    batch.write(out, [f for f in groups["step"] if f.name().startswith("step_")], stamp)
+    batch.write(out, [f for g in ("step", "truths") for f in groups[g] if f.name() in step.BATCHED], stamp)
     man = manifest(groups, stamp)
     (out / "manifest.json").write_text(json.dumps(man, indent=2, sort_keys=True) + "\n")
     for name, info in sorted(man["functions"].items()):

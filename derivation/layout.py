@@ -108,14 +108,18 @@ C = _layout("c", "controller state: compensator, observer, integral of xi, the h
             "attitude filter's quaternion", ("comp", 4), ("z_hat", 6), ("s_int", 5), ("u_hold", 5),
             ("meas", 12), ("q_att", 4))
 EXO = _layout("exo", "exogenous inputs at one instant: the platform as the controller knows it, the platform's "
-              "world motion, its true attitude and rate (for the truth), the desired outputs",
-              ("platform", 33), ("p_C", 3), ("p_C_dot", 3), ("p_C_ddot", 3), ("R_C", 9), ("w_C", 3), ("yd", 21))
+              "world motion, its true attitude and rate (for the truth), the desired outputs, the air velocity "
+              "(world frame, mean wind plus gust; zero unless [truth.wind] is on)",
+              ("platform", 33), ("p_C", 3), ("p_C_dot", 3), ("p_C_ddot", 3), ("R_C", 9), ("w_C", 3), ("yd", 21),
+              ("wind", 3))
 NOISE = _layout("noise", "additive sensor errors (bias + noise), in the layout of meas", *MEAS.blocks)
 PAR = _layout("par", "run parameters: nominal and true parameters, gains (the law's or the baseline's), observer "
               "gains (alpha_1/eps, alpha_2/eps^2), magnetic field, switches, drum-radius ratio r_W,nom/r_W,true, "
-              "attitude filter gain k_att [1/s] (0: W_R used directly)",
+              "attitude filter gain k_att [1/s] (0: W_R used directly); the truth models' parameters (tether, "
+              "actuators, air: read only by the truths of derivation/truths.py)",
               ("params_nom", 6), ("params_truth", 9), ("gains", 21), ("hgo", 2), ("h_W", 3),
-              ("feedback_observer", 1), ("stop_on_slack", 1), ("tau_scale", 1), ("k_att", 1))
+              ("feedback_observer", 1), ("stop_on_slack", 1), ("tau_scale", 1), ("k_att", 1),
+              ("tether", 4), ("actuators", 11), ("air", 2))
 FLAGS = _layout("flags", "sampled mode, per step: update the controller | a fresh sample of each channel (meas)",
                 ("update", 1), ("fresh", 12))
 LOG = _layout("log", "per step: truth state, link coordinates and rates, tension, yaw, the inputs applied, the "
@@ -126,8 +130,46 @@ DIAG = _layout("diag", "per step, minimum over the RK4 stages: tension, thrust, 
                "|s_1 x h| (the stop conditions)",
                ("f_L", 1), ("f_R", 1), ("l", 1), ("cos_delta", 1), ("w_8", 1), ("s1_x_h", 1))
 
+# ---- the truth models of derivation/truths.py (issue 14): their parameters, states and log blocks ---------
+
+N_SEGMENTS = 6     # tether segments of the `segments` truth, fixed at generation (N - 1 interior lumped masses)
+TETHER_PARAMS = _layout("tether_params", "elastic tether: axial stiffness EA [N], unit damping c_u [N s] (tension "
+                        "(EA e + c_u e_dot) / l0 for a stretch e = L - l0 > 0), mass per length [kg/m], drag per "
+                        "length 1/2 rho C_d d [N s^2/m^3] (segments only)",
+                        ("ea", 1), ("damping", 1), ("mass_per_length", 1), ("drag_per_length", 1))
+ACTUATOR_PARAMS = _layout("actuator_params", "actuators: rotor and winch time constants [s] (0: no lag), thrust "
+                          "limits [N], body-torque limits [N m], winch limit on tau_W_bar at the true drum [N], drum "
+                          "friction (Coulomb [N], viscous [N s/m], Coulomb regularization speed [m/s])",
+                          ("rotor_tau", 1), ("winch_tau", 1), ("thrust_min", 1), ("thrust_max", 1), ("torque_max", 3),
+                          ("winch_max", 1), ("drum_coulomb", 1), ("drum_viscous", 1), ("drum_speed", 1))
+AIR_PARAMS = _layout("air_params", "drag on the vehicle: F = -(c_1 + c_2 |v - w|) (v - w) with c_1 [N s/m], "
+                     "c_2 [N s^2/m^2]", ("drag_linear", 1), ("drag_quadratic", 1))
+_ACT = (("act_f_R", 1), ("act_tau_R", 3), ("act_tau_W_bar", 1))
+X_RIGIDX = _layout("x_rigidx", "truth state of the rigid link with actuators and air: x, then the actuator "
+                   "outputs (thrust [N], body torque [N m], tau_W_bar [N]; held at the command when there is no lag)",
+                   *X.blocks, *_ACT)
+X_ELASTIC = _layout("x_elastic", "truth state of the elastic tether: x, the unstretched length l0 paid out by the "
+                    "winch and its rate [m, m/s], the actuator outputs", *X.blocks, ("l0", 1), ("l0_dot", 1), *_ACT)
+_NODES = 3 * (N_SEGMENTS - 1)
+X_SEGMENTS = _layout("x_segments", "truth state of the lumped-mass tether: x_elastic, the interior node positions and "
+                     "velocities (world), then values held over a step (set by the step's implicit tether update at "
+                     "its start, zero rate in the RK4): tether force on the vehicle at A [N], on the drum [N], the "
+                     "node position and velocity rates, the tension at the vehicle end [N] and the sag [m] (for "
+                     "the log)", *X_ELASTIC.blocks, ("r_nodes", _NODES), ("v_nodes", _NODES),
+                     ("held_F_A", 3), ("held_f_W", 1), ("held_r_rate", _NODES), ("held_v_rate", _NODES),
+                     ("held_f_L_vehicle", 1), ("held_sag", 1))
+_LOG_AIR = (("u_applied", 5), ("wind", 3))
+LOG_RIGIDX = _layout("log_rigidx", "log, then the inputs applied by the actuators and the air velocity at the "
+                     "vehicle", *LOG.blocks, *_LOG_AIR)
+LOG_ELASTIC = _layout("log_elastic", "log_rigidx, then l0 and l0_dot", *LOG_RIGIDX.blocks, ("l0", 1), ("l0_dot", 1))
+LOG_SEGMENTS = _layout("log_segments", "log_elastic, then the tension at the vehicle end [N] and the sag (largest "
+                       "distance of a node from the chord winch-attachment point) [m]",
+                       *LOG_ELASTIC.blocks, ("f_L_vehicle", 1), ("sag", 1))
+
 LAYOUTS = (X_BAR, PLATFORM, PARAMS, TRUTH_PARAMS, YD, GAINS, BASELINE_GAINS, U_BAR, U,
-           X, COMP, Z_HAT, MEAS, C, EXO, NOISE, PAR, FLAGS, LOG, DIAG)
+           X, COMP, Z_HAT, MEAS, C, EXO, NOISE, PAR, FLAGS, LOG, DIAG,
+           TETHER_PARAMS, ACTUATOR_PARAMS, AIR_PARAMS, X_RIGIDX, X_ELASTIC, X_SEGMENTS,
+           LOG_RIGIDX, LOG_ELASTIC, LOG_SEGMENTS)
 
 # stop codes of the step (bit sum)
 CODES = {"slack": 1, "thrust": 2, "singular": 4, "nonfinite": 8}

@@ -12,7 +12,8 @@ built from two parts:
 * the controller (`Decoupling`: the law (16)-(18) with its compensator; `Baseline`: Sec. V f),
   which reads the controller's copy of the platform (w_1, exo block `platform`);
 * the truth (`RigidTruth`: the Cartesian Newton-Euler model with the rigid link of
-  derivation/truth.py), which reads the exact platform motion (exo blocks p_C .. w_C).
+  derivation/truth.py; the truths of derivation/truths.py: rigid with actuators and air, elastic,
+  lumped-mass tether), which reads the exact platform motion (exo blocks p_C .. w_C, wind).
 
 Step functions are named step_<mode><controller><truth> (e.g. step_sampled_baseline) and
 chunk_<...> for CHUNK steps at once. The observer (W_R, sigma) and the law read w_1; the truth
@@ -25,17 +26,23 @@ import casadi as ca
 
 from .layout import (C, CODES, COMP, DIAG, EXO, FLAGS, LOG, MEAS, NOISE, PAR, PARAMS, PLATFORM, TRUTH_PARAMS, U,
                      U_BAR, X, YD, Z_HAT)
+from .tether import quat_rate
+from .truths import NEW_TRUTHS
 
 CHUNK = 50
 L_MIN, COS_DELTA_MIN, W8_MIN, PARALLEL_MIN = 1e-3, 1e-3, 1e-9, 1e-6
 # step function name -> {input/output: layout}, filled by build() and recorded in the manifest
 STEP_LAYOUTS: dict[str, dict] = {}
+# step functions that get a lane-batched kernel (generated/batch.c): their truth's batch_modes
+BATCHED: set[str] = set()
+# the step's part functions (stage, sample_update, ...) -> {input/output: layout} where the truth decides it
+PART_LAYOUTS: dict[str, dict] = {}
 
 
 def _port_layouts(T) -> dict:
     """The layouts of a step's inputs and outputs; the truth model decides the layout of x."""
     return {"x": T.x, "c": C, "exo_a": EXO, "exo_b": EXO, "exo_c": EXO, "noise": NOISE, "par": PAR,
-            "flags": FLAGS, "x_next": T.x, "c_next": C, "log": LOG, "diag": DIAG}
+            "flags": FLAGS, "x_next": T.x, "c_next": C, "log": T.log, "diag": DIAG}
 
 
 def quat_R(q):
@@ -44,14 +51,6 @@ def quat_R(q):
     return ca.vertcat(1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
                       2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
                       2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y))
-
-
-def quat_rate(q, w):
-    """q_dot = 1/2 q (x) [0, w] for body rates w."""
-    return 0.5 * ca.vertcat(-q[1] * w[0] - q[2] * w[1] - q[3] * w[2],
-                            q[0] * w[0] + q[2] * w[2] - q[3] * w[1],
-                            q[0] * w[1] + q[3] * w[0] - q[1] * w[2],
-                            q[0] * w[2] + q[1] * w[1] - q[2] * w[0])
 
 
 def attitude_filter_rate(q_att, R_meas, gyro, k):
@@ -130,11 +129,15 @@ class RigidTruth:
     rigid length constraint (the paper's model); its state is x.
 
     A truth model names its step functions (`name`, a suffix), the layout of its state (`x`: it may add
-    blocks after x's), its rates under the inputs the truth receives, the link coordinates the encoders
-    and the log read, and what an RK4 step does to its state afterwards (`normalize`)."""
+    blocks after x's) and of its log row (`log`), its rates under the inputs the truth receives, the link
+    coordinates the log reads, what the encoders read, and what an RK4 step does to its state afterwards
+    (`normalize`); derivation/truths.py documents the whole interface (pre_step, batch_modes)."""
 
     name = ""
     x = X
+    log = LOG
+    batch_modes = ("continuous", "sampled")
+    pre_step = None
 
     def __init__(self, fn):
         self.fn = fn
@@ -155,19 +158,32 @@ class RigidTruth:
         b = self.x.split(x_next)
         return self.x.cat(**{**b, "q_R": b["q_R"] / ca.norm_2(b["q_R"])})
 
+    def base_x(self, x):
+        return x
+
+    def encoders(self, x, E, P, q):
+        """(l, phi, delta) the winch and gimbal encoders read: the link coordinates."""
+        return q[0], q[1], q[2]
+
+    def log_row(self, log, x, u, E, P):
+        return log
+
 
 CONTROLLERS = (Decoupling, Baseline)
-TRUTHS = (RigidTruth,)
+TRUTHS = (RigidTruth, *NEW_TRUTHS)
 
 
-def build(fn: dict[str, ca.Function]) -> list[ca.Function]:
-    """Step functions for every controller and truth (the baseline's when it is generated)."""
+def build(fn: dict[str, ca.Function], truths=TRUTHS) -> list[ca.Function]:
+    """Step functions for every controller and truth (the baseline's when it is generated). The parts of
+    a step (stage, sample_update, ...) are returned for today's rigid truth only (tests and tools read
+    them); the other truths' steps are flat SX functions that need nothing else."""
     out = []
     for K in CONTROLLERS:
         if K is Baseline and "baseline" not in fn:
             continue
-        for T in TRUTHS:
-            out += _build_kind(fn, K(fn), T(fn))
+        for T in truths:
+            fns = _build_kind(fn, K(fn), T(fn))
+            out += fns if T is RigidTruth else fns[-4:]
     return out
 
 
@@ -179,8 +195,7 @@ def _build_kind(fn, K, T) -> list[ca.Function]:
 
     def truth(u):
         """Truth rates with the commanded winch torque converted for the true drum radius."""
-        b = U.split(u)
-        return T.rates(x, U.cat(f_R=b["f_R"], tau_R=b["tau_R"], tau_W_bar=b["tau_W_bar"] * P["tau_scale"]), E, P)
+        return T.rates(x, _truth_input(u, P), E, P)
 
     q, q_dot, R_R = T.link(x, E, P)
     w_R = T.x.split(x)["w_R"]
@@ -189,7 +204,8 @@ def _build_kind(fn, K, T) -> list[ca.Function]:
         """Ideal measurements plus errors; the accelerometer uses the previous input (offset case)."""
         _, _, acc = truth(u_prev)
         R = ca.reshape(R_R, 3, 3).T
-        ideal = MEAS.cat(encoder_l=q[0], encoder_phi=q[1], encoder_delta=q[2], accelerometer=acc,
+        enc_l, enc_phi, enc_delta = T.encoders(x, E, P, q)
+        ideal = MEAS.cat(encoder_l=enc_l, encoder_phi=enc_phi, encoder_delta=enc_delta, accelerometer=acc,
                          gyroscope=w_R, magnetometer=R.T @ P["h_W"])
         return ideal + noise
 
@@ -232,7 +248,8 @@ def _build_kind(fn, K, T) -> list[ca.Function]:
     q_att_dot = attitude_filter_rate(q_att, R_meas, gyro(meas), P["k_att"])
     c_dot = C.cat(comp=K.comp_rate(comp, held), z_hat=z_dot, s_int=xi, u_hold=ca.SX.zeros(5),
                   meas=ca.SX.zeros(12), q_att=q_att_dot)
-    log = LOG.cat(x=x, q=q, q_dot=q_dot, f_L=f_L, psi=psi_of(R_R), u=u, z_hat=z_hat, w_8=w8, psi_hat=psi_of(R_hat))
+    log = T.log_row(LOG.cat(x=T.base_x(x), q=q, q_dot=q_dot, f_L=f_L, psi=psi_of(R_R), u=u, z_hat=z_hat, w_8=w8,
+                            psi_hat=psi_of(R_hat)), x, _truth_input(u, P), E, P)
     diag = DIAG.cat(f_L=f_L, f_R=U.split(u)["f_R"], l=q[0], cos_delta=ca.cos(q[2]), w_8=w8, s1_x_h=s1h)
     stage = ca.Function("stage" + suffix, [x, c, exo, noise, par], [x_dot, c_dot, log, diag, u],
                         ["x", "c", "exo", "noise", "par"], ["x_dot", "c_dot", "log", "diag", "u"],
@@ -278,7 +295,23 @@ def _build_kind(fn, K, T) -> list[ca.Function]:
                           [C.cat(**{**S, "comp": K.applied_comp(comp, u_hold, tau)})])
     applied = ca.Function("applied" + suffix, [c], [K.applied(comp, u_hold, 0)])
     fns = [stage, update, held_stage, advance, applied]
-    return fns + _steps(suffix, T, stage, update, held_stage, advance, applied)
+    log_row = None
+    if T.log is not LOG:                 # the truth's own log blocks after log's (sampled step)
+        lg = LOG.sym("log")
+        log_row = ca.Function("log_row" + suffix, [lg, x, exo, par, c],
+                              [T.log_row(lg, x, _truth_input(K.applied(comp, u_hold, 0), P), E, P)], {"cse": True})
+        fns.append(log_row)
+    if T.pre_step is not None:
+        fns.append(T.pre_step)
+    for f in fns:
+        PART_LAYOUTS[f.name()] = {"x": T.x, "log": T.log, "x_pre": T.x}
+    return fns + _steps(suffix, T, stage, update, held_stage, advance, applied, log_row)
+
+
+def _truth_input(u, P):
+    """The input u as the truth receives it: the winch torque converted for the true drum radius."""
+    b = U.split(u)
+    return U.cat(f_R=b["f_R"], tau_R=b["tau_R"], tau_W_bar=b["tau_W_bar"] * P["tau_scale"])
 
 
 def _normalize_c(cn):
@@ -298,13 +331,21 @@ def _code(diag_min, stop_on_slack, xn, cn, log):
             + CODES["singular"] * singular + CODES["nonfinite"] * nonfinite)
 
 
-def _steps(suffix, T, stage, update, held, advance, applied):
-    x, c = T.x.sym(kind=ca.MX), C.sym(kind=ca.MX)
+def _steps(suffix, T, stage, update, held, advance, applied, log_row=None):
+    x_in, c = T.x.sym(kind=ca.MX), C.sym(kind=ca.MX)
     ea, eb, ec = (EXO.sym(n, ca.MX) for n in ("exo_a", "exo_b", "exo_c"))
     noise, par = NOISE.sym(kind=ca.MX), PAR.sym(kind=ca.MX)
     dt = ca.MX.sym("dt")
     stop_on_slack = PAR.split(par)["stop_on_slack"]
+
+    def pre(c_now):
+        """The state the RK4 starts from: the truth's update at the step start (segments), else x."""
+        if T.pre_step is None:
+            return x_in
+        return T.pre_step(x_in, _truth_input(applied(c_now), PAR.split(par)), ea, ec, par, dt)
+
     # continuous: RK4 over controller, compensator, observer, attitude filter and truth together
+    x = pre(c)
     k1x, k1c, log, d1, u1 = stage(x, c, ea, noise, par)
     k2x, k2c, _, d2, _ = stage(x + dt / 2 * k1x, c + dt / 2 * k1c, eb, noise, par)
     k3x, k3c, _, d3, _ = stage(x + dt / 2 * k2x, c + dt / 2 * k2c, eb, noise, par)
@@ -316,13 +357,14 @@ def _steps(suffix, T, stage, update, held, advance, applied):
     code = _code(dmin, stop_on_slack, xn, cn, log)
     names_in = ["x", "c", "exo_a", "exo_b", "exo_c", "noise", "par", "dt"]
     names_out = ["x_next", "c_next", "log", "code", "diag"]
-    cont = _expanded(ca.Function("step_continuous" + suffix, [x, c, ea, eb, ec, noise, par, dt],
+    cont = _expanded(ca.Function("step_continuous" + suffix, [x_in, c, ea, eb, ec, noise, par, dt],
                                  [xn, cn, log, code, dmin], names_in, names_out))
 
     # sampled: optional controller update at t, then RK4 of the truth with the output held
     flags = FLAGS.sym(kind=ca.MX)
     T_c = ca.MX.sym("T_c")
-    cu, w8, s1h, R_hat, qqp, cos_delta = update(x, c, ea, noise, par, flags, T_c)
+    cu, w8, s1h, R_hat, qqp, cos_delta = update(x_in, c, ea, noise, par, flags, T_c)
+    x = pre(cu)
     h1, f1 = held(x, cu, ea, par, 0)
     h2, f2 = held(x + dt / 2 * h1, cu, eb, par, dt / 2)
     h3, f3 = held(x + dt / 2 * h2, cu, eb, par, dt / 2)
@@ -331,17 +373,20 @@ def _steps(suffix, T, stage, update, held, advance, applied):
     cu_next = advance(cu, dt)
     # log at t: the state, the inputs applied from t on, the estimates available at t
     u_applied = applied(cu)
-    log_s = LOG.cat(x=x, q=qqp[0:3], q_dot=qqp[3:6], f_L=f1, psi=qqp[6], u=u_applied,
+    log_s = LOG.cat(x=T.base_x(x), q=qqp[0:3], q_dot=qqp[3:6], f_L=f1, psi=qqp[6], u=u_applied,
                     z_hat=C.split(c)["z_hat"], w_8=w8, psi_hat=ca.atan2(R_hat[3], R_hat[0]))
+    if log_row is not None:
+        log_s = log_row(log_s, x, ea, par, cu)
     fl_min = ca.fmin(ca.fmin(f1, f2), ca.fmin(f3, f4))
     dmin_s = DIAG.cat(f_L=fl_min, f_R=U.split(u_applied)["f_R"], l=qqp[0], cos_delta=cos_delta, w_8=w8,
                       s1_x_h=s1h)
     code_s = _code(dmin_s, stop_on_slack, xs, cu_next, log_s)
-    samp = _expanded(ca.Function("step_sampled" + suffix, [x, c, ea, eb, ec, noise, par, dt, flags, T_c],
+    samp = _expanded(ca.Function("step_sampled" + suffix, [x_in, c, ea, eb, ec, noise, par, dt, flags, T_c],
                                  [xs, cu_next, log_s, code_s, dmin_s], names_in + ["flags", "T_c"], names_out))
     out = [cont, samp, _chunk("chunk_continuous" + suffix, cont), _chunk("chunk_sampled" + suffix, samp)]
     for f in out:
         STEP_LAYOUTS[f.name()] = _port_layouts(T)
+    BATCHED.update(f"step_{mode}{suffix}" for mode in T.batch_modes)
     return out
 
 

@@ -40,7 +40,11 @@ class TruthDerivation:
     l_dot: sp.Expr
 
 
-def derive() -> TruthDerivation:
+def derive(extended: bool = False) -> TruthDerivation:
+    """The rigid-link truth. `extended` adds an input (the `truth_air` function of the rigidx truth,
+    derivation/truths.py): an external force F_air on the vehicle's CoM (world frame: drag), summed into
+    F_ext, so F_air = 0 reproduces the plain truth's arithmetic (the downstream expressions keep their
+    symbols and order). Drum friction needs no input: the caller passes tau_W_bar - f_fric as tau_W."""
     P = Program()
     p, v, w = vec("p_R"), vec("v_R"), vec("w_R")
     quat = sp.Matrix(sp.symbols("q_w q_x q_y q_z", real=True))
@@ -60,7 +64,11 @@ def derive() -> TruthDerivation:
     l = P.let("l", sp.sqrt((r.T * r)[0]))
     u = P.let_matrix("u", r / l)
     l_dot = P.let("l_dot", (u.T * r_dot)[0])
-    F = P.let_matrix("F_ext", f_R * R * E_Z - m * g * E_Z)
+    F_air = vec("F_air")
+    if extended:
+        F = P.let_matrix("F_ext", P.let_matrix("F_0", f_R * R * E_Z - m * g * E_Z) + F_air)
+    else:
+        F = P.let_matrix("F_ext", f_R * R * E_Z - m * g * E_Z)
     M = P.let_matrix("M_ext", -w.cross(Jm * w) + tau)
     n = P.let_matrix("n", o.cross(R.T * u))                     # torque arm of -f_L u
 
@@ -87,6 +95,8 @@ def derive() -> TruthDerivation:
     inputs = {"x": list(p) + list(v) + list(quat) + list(w), "u": [f_R, *tau, tau_W],
               "platform": list(p_C) + list(p_C_dot) + list(p_C_ddot),
               "params": [m, *J, J_W_bar, g, *o]}
+    if extended:
+        inputs["air"] = list(F_air)
     x_dot = list(v) + list(p_dd) + list(quat_dot) + list(w_d)
     return TruthDerivation(P, inputs, x_dot, f_L_sol, acc, l, l_dot)
 

@@ -1,25 +1,25 @@
 /* GENERATED FILE -- DO NOT EDIT.
  * Generated from derivation/step.py by `make generate` (python -m derivation.generate).
- * stamp: d3b9338809fea5b0 (sympy 1.14.0, casadi 3.8.2)
+ * stamp: cf4a9b283c72f1b8 (sympy 1.14.0, casadi 3.8.2)
  * Functions (inputs -> outputs, dense column vectors, doubles):
- *   stage(x[13], c[36], exo[75], noise[12], par[45]) -> (x_dot[13], c_dot[36], log[34], diag[6], u[5]); 3191 arithmetic ops
- *   sample_update(x[13], c[36], exo[75], noise[12], par[45], flags[13], T_c[1]) -> (c_next[36], w_8[1], s1_x_h[1], R_hat[9], truth_q[7], cos_delta[1]); 4064 arithmetic ops
- *   held_stage(i0[13], i1[36], i2[75], i3[45], i4[1]) -> (o0[13], o1[1]); 321 arithmetic ops
+ *   stage(x[13], c[36], exo[78], noise[12], par[62]) -> (x_dot[13], c_dot[36], log[34], diag[6], u[5]); 3191 arithmetic ops
+ *   sample_update(x[13], c[36], exo[78], noise[12], par[62], flags[13], T_c[1]) -> (c_next[36], w_8[1], s1_x_h[1], R_hat[9], truth_q[7], cos_delta[1]); 4064 arithmetic ops
+ *   held_stage(i0[13], i1[36], i2[78], i3[62], i4[1]) -> (o0[13], o1[1]); 321 arithmetic ops
  *   advance(i0[36], i1[1]) -> (o0[36]); 16 arithmetic ops
  *   applied(i0[36]) -> (o0[5]); 0 arithmetic ops
- *   step_continuous(x[13], c[36], exo_a[75], exo_b[75], exo_c[75], noise[12], par[45], dt[1]) -> (x_next[13], c_next[36], log[34], code[1], diag[6]); 13149 arithmetic ops
- *   step_sampled(x[13], c[36], exo_a[75], exo_b[75], exo_c[75], noise[12], par[45], dt[1], flags[13], T_c[1]) -> (x_next[13], c_next[36], log[34], code[1], diag[6]); 5407 arithmetic ops
- *   chunk_continuous(x[13], c[36], exo_a[3750], exo_b[3750], exo_c[3750], noise[600], par[2250], dt[50]) -> (x_next[650], c_next[1800], log[1700], code[50], diag[300]); composed of the functions above
- *   chunk_sampled(x[13], c[36], exo_a[3750], exo_b[3750], exo_c[3750], noise[600], par[2250], dt[50], flags[650], T_c[50]) -> (x_next[650], c_next[1800], log[1700], code[50], diag[300]); composed of the functions above
- *   stage_baseline(x[13], c[36], exo[75], noise[12], par[45]) -> (x_dot[13], c_dot[36], log[34], diag[6], u[5]); 1327 arithmetic ops
- *   sample_update_baseline(x[13], c[36], exo[75], noise[12], par[45], flags[13], T_c[1]) -> (c_next[36], w_8[1], s1_x_h[1], R_hat[9], truth_q[7], cos_delta[1]); 2185 arithmetic ops
- *   held_stage_baseline(i0[13], i1[36], i2[75], i3[45], i4[1]) -> (o0[13], o1[1]); 311 arithmetic ops
+ *   step_continuous(x[13], c[36], exo_a[78], exo_b[78], exo_c[78], noise[12], par[62], dt[1]) -> (x_next[13], c_next[36], log[34], code[1], diag[6]); 13149 arithmetic ops
+ *   step_sampled(x[13], c[36], exo_a[78], exo_b[78], exo_c[78], noise[12], par[62], dt[1], flags[13], T_c[1]) -> (x_next[13], c_next[36], log[34], code[1], diag[6]); 5407 arithmetic ops
+ *   chunk_continuous(x[13], c[36], exo_a[3900], exo_b[3900], exo_c[3900], noise[600], par[3100], dt[50]) -> (x_next[650], c_next[1800], log[1700], code[50], diag[300]); composed of the functions above
+ *   chunk_sampled(x[13], c[36], exo_a[3900], exo_b[3900], exo_c[3900], noise[600], par[3100], dt[50], flags[650], T_c[50]) -> (x_next[650], c_next[1800], log[1700], code[50], diag[300]); composed of the functions above
+ *   stage_baseline(x[13], c[36], exo[78], noise[12], par[62]) -> (x_dot[13], c_dot[36], log[34], diag[6], u[5]); 1327 arithmetic ops
+ *   sample_update_baseline(x[13], c[36], exo[78], noise[12], par[62], flags[13], T_c[1]) -> (c_next[36], w_8[1], s1_x_h[1], R_hat[9], truth_q[7], cos_delta[1]); 2185 arithmetic ops
+ *   held_stage_baseline(i0[13], i1[36], i2[78], i3[62], i4[1]) -> (o0[13], o1[1]); 311 arithmetic ops
  *   advance_baseline(i0[36], i1[1]) -> (o0[36]); 0 arithmetic ops
  *   applied_baseline(i0[36]) -> (o0[5]); 0 arithmetic ops
- *   step_continuous_baseline(x[13], c[36], exo_a[75], exo_b[75], exo_c[75], noise[12], par[45], dt[1]) -> (x_next[13], c_next[36], log[34], code[1], diag[6]); 5668 arithmetic ops
- *   step_sampled_baseline(x[13], c[36], exo_a[75], exo_b[75], exo_c[75], noise[12], par[45], dt[1], flags[13], T_c[1]) -> (x_next[13], c_next[36], log[34], code[1], diag[6]); 3513 arithmetic ops
- *   chunk_continuous_baseline(x[13], c[36], exo_a[3750], exo_b[3750], exo_c[3750], noise[600], par[2250], dt[50]) -> (x_next[650], c_next[1800], log[1700], code[50], diag[300]); composed of the functions above
- *   chunk_sampled_baseline(x[13], c[36], exo_a[3750], exo_b[3750], exo_c[3750], noise[600], par[2250], dt[50], flags[650], T_c[50]) -> (x_next[650], c_next[1800], log[1700], code[50], diag[300]); composed of the functions above
+ *   step_continuous_baseline(x[13], c[36], exo_a[78], exo_b[78], exo_c[78], noise[12], par[62], dt[1]) -> (x_next[13], c_next[36], log[34], code[1], diag[6]); 5668 arithmetic ops
+ *   step_sampled_baseline(x[13], c[36], exo_a[78], exo_b[78], exo_c[78], noise[12], par[62], dt[1], flags[13], T_c[1]) -> (x_next[13], c_next[36], log[34], code[1], diag[6]); 3513 arithmetic ops
+ *   chunk_continuous_baseline(x[13], c[36], exo_a[3900], exo_b[3900], exo_c[3900], noise[600], par[3100], dt[50]) -> (x_next[650], c_next[1800], log[1700], code[50], diag[300]); composed of the functions above
+ *   chunk_sampled_baseline(x[13], c[36], exo_a[3900], exo_b[3900], exo_c[3900], noise[600], par[3100], dt[50], flags[650], T_c[50]) -> (x_next[650], c_next[1800], log[1700], code[50], diag[300]); composed of the functions above
  */
 /* How to prefix internal symbols */
 #ifdef CASADI_CODEGEN_PREFIX
@@ -153,28 +153,28 @@ CASADI_SYMBOL_EXPORT int step__casadi_real_size(void) { return (int) sizeof(casa
 
 static const casadi_int casadi_s0[3] = {13, 1, 1};
 static const casadi_int casadi_s1[3] = {36, 1, 1};
-static const casadi_int casadi_s2[3] = {75, 1, 1};
+static const casadi_int casadi_s2[3] = {78, 1, 1};
 static const casadi_int casadi_s3[3] = {12, 1, 1};
-static const casadi_int casadi_s4[3] = {45, 1, 1};
+static const casadi_int casadi_s4[3] = {62, 1, 1};
 static const casadi_int casadi_s5[3] = {34, 1, 1};
 static const casadi_int casadi_s6[3] = {6, 1, 1};
 static const casadi_int casadi_s7[3] = {5, 1, 1};
 static const casadi_int casadi_s8[3] = {1, 1, 1};
 static const casadi_int casadi_s9[3] = {9, 1, 1};
 static const casadi_int casadi_s10[3] = {7, 1, 1};
-static const casadi_int casadi_s11[3] = {75, 50, 1};
+static const casadi_int casadi_s11[3] = {78, 50, 1};
 static const casadi_int casadi_s12[3] = {12, 50, 1};
-static const casadi_int casadi_s13[3] = {45, 50, 1};
+static const casadi_int casadi_s13[3] = {62, 50, 1};
 static const casadi_int casadi_s14[3] = {1, 50, 1};
 static const casadi_int casadi_s15[3] = {13, 50, 1};
 static const casadi_int casadi_s16[3] = {36, 50, 1};
 static const casadi_int casadi_s17[3] = {34, 50, 1};
 static const casadi_int casadi_s18[3] = {6, 50, 1};
 
-static const casadi_real casadi_zeros[3750] = 
+static const casadi_real casadi_zeros[3900] = 
   {0.};
 
-/* stage:(x[13],c[36],exo[75],noise[12],par[45])->(x_dot[13],c_dot[36],log[34],diag[6],u[5]) */
+/* stage:(x[13],c[36],exo[78],noise[12],par[62])->(x_dot[13],c_dot[36],log[34],diag[6],u[5]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -3759,7 +3759,7 @@ CASADI_SYMBOL_EXPORT int stage_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
   return 0;
 }
 
-/* sample_update:(x[13],c[36],exo[75],noise[12],par[45],flags[13],T_c)->(c_next[36],w_8,s1_x_h,R_hat[9],truth_q[7],cos_delta) */
+/* sample_update:(x[13],c[36],exo[78],noise[12],par[62],flags[13],T_c)->(c_next[36],w_8,s1_x_h,R_hat[9],truth_q[7],cos_delta) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -8206,7 +8206,7 @@ CASADI_SYMBOL_EXPORT int sample_update_work_bytes(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-/* held_stage:(i0[13],i1[36],i2[75],i3[45],i4)->(o0[13],o1) */
+/* held_stage:(i0[13],i1[36],i2[78],i3[62],i4)->(o0[13],o1) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -8934,7 +8934,7 @@ CASADI_SYMBOL_EXPORT int applied_work_bytes(casadi_int *sz_arg, casadi_int* sz_r
   return 0;
 }
 
-/* step_continuous:(x[13],c[36],exo_a[75],exo_b[75],exo_c[75],noise[12],par[45],dt)->(x_next[13],c_next[36],log[34],code,diag[6]) */
+/* step_continuous:(x[13],c[36],exo_a[78],exo_b[78],exo_c[78],noise[12],par[62],dt)->(x_next[13],c_next[36],log[34],code,diag[6]) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -22668,7 +22668,7 @@ CASADI_SYMBOL_EXPORT int step_continuous_work_bytes(casadi_int *sz_arg, casadi_i
   return 0;
 }
 
-/* step_sampled:(x[13],c[36],exo_a[75],exo_b[75],exo_c[75],noise[12],par[45],dt,flags[13],T_c)->(x_next[13],c_next[36],log[34],code,diag[6]) */
+/* step_sampled:(x[13],c[36],exo_a[78],exo_b[78],exo_c[78],noise[12],par[62],dt,flags[13],T_c)->(x_next[13],c_next[36],log[34],code,diag[6]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -28531,7 +28531,7 @@ CASADI_SYMBOL_EXPORT int step_sampled_work_bytes(casadi_int *sz_arg, casadi_int*
   return 0;
 }
 
-/* step_continuous_acc10:(x[13],c[36],exo_a[75x10],exo_b[75x10],exo_c[75x10],noise[12x10],par[45x10],dt[1x10])->(x_next[13x10],c_next[36x10],log[34x10],code[1x10],diag[6x10]) */
+/* step_continuous_acc10:(x[13],c[36],exo_a[78x10],exo_b[78x10],exo_c[78x10],noise[12x10],par[62x10],dt[1x10])->(x_next[13x10],c_next[36x10],log[34x10],code[1x10],diag[6x10]) */
 static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+5, *w00=w+626, *w01=w+639, w07, *w08=w+675, *w09=w+688, *w10=w+724, w11, *w12=w+758, *w13=w+764, w14, *w15=w+798;
   casadi_real *w16=w+804, *w17=w+840, w18, *w19=w+874, *w20=w+880, *w21=w+916, w22, *w23=w+950, *w24=w+956, *w25=w+992, w26, *w27=w+1026;
@@ -28561,11 +28561,11 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w12;
   if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w08, 13, res[0]);
-  wr02 = arg[2] ? arg[2]+75 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+75 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+75 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+78 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+78 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+78 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+12 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+45 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+62 : casadi_zeros;
   w07 = arg[7] ? arg[7][1] : 0;
   arg1[0]=w08;
   arg1[1]=w09;
@@ -28582,11 +28582,11 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w15;
   if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+13);
-  wr02 = arg[2] ? arg[2]+150 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+150 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+150 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+156 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+156 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+156 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+24 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+90 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+124 : casadi_zeros;
   w07 = arg[7] ? arg[7][2] : 0;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -28603,11 +28603,11 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w19;
   if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+26);
-  wr02 = arg[2] ? arg[2]+225 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+225 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+225 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+234 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+234 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+234 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+36 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+135 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+186 : casadi_zeros;
   w07 = arg[7] ? arg[7][3] : 0;
   arg1[0]=w08;
   arg1[1]=w16;
@@ -28624,11 +28624,11 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w23;
   if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+39);
-  wr02 = arg[2] ? arg[2]+300 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+300 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+300 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+312 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+312 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+312 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+48 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+180 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+248 : casadi_zeros;
   w07 = arg[7] ? arg[7][4] : 0;
   arg1[0]=w00;
   arg1[1]=w20;
@@ -28645,11 +28645,11 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w27;
   if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+52);
-  wr02 = arg[2] ? arg[2]+375 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+375 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+375 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+390 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+390 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+390 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+60 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+225 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+310 : casadi_zeros;
   w07 = arg[7] ? arg[7][5] : 0;
   arg1[0]=w08;
   arg1[1]=w24;
@@ -28666,11 +28666,11 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w31;
   if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+65);
-  wr02 = arg[2] ? arg[2]+450 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+450 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+450 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+468 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+468 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+468 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+72 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+270 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+372 : casadi_zeros;
   w07 = arg[7] ? arg[7][6] : 0;
   arg1[0]=w00;
   arg1[1]=w28;
@@ -28687,11 +28687,11 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w35;
   if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+78);
-  wr02 = arg[2] ? arg[2]+525 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+525 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+525 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+546 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+546 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+546 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+84 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+315 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+434 : casadi_zeros;
   w07 = arg[7] ? arg[7][7] : 0;
   arg1[0]=w08;
   arg1[1]=w32;
@@ -28708,11 +28708,11 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w39;
   if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+91);
-  wr02 = arg[2] ? arg[2]+600 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+600 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+600 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+624 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+624 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+624 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+96 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+360 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+496 : casadi_zeros;
   w07 = arg[7] ? arg[7][8] : 0;
   arg1[0]=w00;
   arg1[1]=w36;
@@ -28729,11 +28729,11 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w43;
   if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+104);
-  wr02 = arg[2] ? arg[2]+675 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+675 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+675 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+702 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+702 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+702 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+108 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+405 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+558 : casadi_zeros;
   w07 = arg[7] ? arg[7][9] : 0;
   arg1[0]=w08;
   arg1[1]=w40;
@@ -28793,10 +28793,10 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* chunk_continuous_acc:(x[13],c[36],exo_a[75x50],exo_b[75x50],exo_c[75x50],noise[12x50],par[45x50],dt[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
+/* chunk_continuous_acc:(x[13],c[36],exo_a[78x50],exo_b[78x50],exo_c[78x50],noise[12x50],par[62x50],dt[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
 static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+5, *w00=w+1705, *w01=w+1718, *w08=w+1754, *w09=w+1884, *w10=w+2244, *w11=w+2584, *w12=w+2594, *w13=w+2654, *w14=w+3014, *w15=w+3354, *w16=w+3364;
-  casadi_real *w17=w+3424, *w18=w+3784, *w19=w+4124, *w20=w+4134, *w21=w+4194, *w22=w+4554, *w23=w+4894, *w24=w+4904, *w25=w+4964, *w26=w+5324, *w27=w+5664, *w28=w+5674;
+  casadi_real **res1=res+5, *w00=w+1731, *w01=w+1744, *w08=w+1780, *w09=w+1910, *w10=w+2270, *w11=w+2610, *w12=w+2620, *w13=w+2680, *w14=w+3040, *w15=w+3380, *w16=w+3390;
+  casadi_real *w17=w+3450, *w18=w+3810, *w19=w+4150, *w20=w+4160, *w21=w+4220, *w22=w+4580, *w23=w+4920, *w24=w+4930, *w25=w+4990, *w26=w+5350, *w27=w+5690, *w28=w+5700;
   const casadi_real **arg1=arg+8, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07;
   wr00 = arg[0] ? arg[0] : casadi_zeros;
   wr01 = arg[1] ? arg[1] : casadi_zeros;
@@ -28823,11 +28823,11 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_copy(w08, 130, res[0]);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w09+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+750 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+750 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+750 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+780 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+780 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+780 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+120 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+450 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+620 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+10 : casadi_zeros;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -28846,11 +28846,11 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]) casadi_copy(w08, 130, res[0]+130);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w13+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+1500 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+1500 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+1500 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+1560 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+1560 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+1560 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+240 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+900 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+1240 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+20 : casadi_zeros;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -28869,11 +28869,11 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]) casadi_copy(w08, 130, res[0]+260);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w17+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+2250 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+2250 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+2250 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+2340 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+2340 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+2340 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+360 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+1350 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+1860 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+30 : casadi_zeros;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -28892,11 +28892,11 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]) casadi_copy(w08, 130, res[0]+390);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w21+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+3000 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+3000 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+3000 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+3120 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+3120 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+3120 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+480 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+1800 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+2480 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+40 : casadi_zeros;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -28936,9 +28936,9 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* chunk_continuous:(x[13],c[36],exo_a[75x50],exo_b[75x50],exo_c[75x50],noise[12x50],par[45x50],dt[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
+/* chunk_continuous:(x[13],c[36],exo_a[78x50],exo_b[78x50],exo_c[78x50],noise[12x50],par[62x50],dt[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+5, *w08=w+8564, *w09=w+9214, *w10=w+11014, *w11=w+12714, *w12=w+12764;
+  casadi_real **res1=res+5, *w08=w+8850, *w09=w+9500, *w10=w+11300, *w11=w+13000, *w12=w+13050;
   const casadi_real **arg1=arg+8, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07;
   wr00 = arg[0] ? arg[0] : casadi_zeros;
   wr01 = arg[1] ? arg[1] : casadi_zeros;
@@ -29051,7 +29051,7 @@ CASADI_SYMBOL_EXPORT int chunk_continuous_work(casadi_int *sz_arg, casadi_int* s
   if (sz_arg) *sz_arg = 32;
   if (sz_res) *sz_res = 20;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 13064;
+  if (sz_w) *sz_w = 13350;
   return 0;
 }
 
@@ -29059,11 +29059,11 @@ CASADI_SYMBOL_EXPORT int chunk_continuous_work_bytes(casadi_int *sz_arg, casadi_
   if (sz_arg) *sz_arg = 32*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 20*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 13064*sizeof(casadi_real);
+  if (sz_w) *sz_w = 13350*sizeof(casadi_real);
   return 0;
 }
 
-/* step_sampled_acc10:(x[13],c[36],exo_a[75x10],exo_b[75x10],exo_c[75x10],noise[12x10],par[45x10],dt[1x10],flags[13x10],T_c[1x10])->(x_next[13x10],c_next[36x10],log[34x10],code[1x10],diag[6x10]) */
+/* step_sampled_acc10:(x[13],c[36],exo_a[78x10],exo_b[78x10],exo_c[78x10],noise[12x10],par[62x10],dt[1x10],flags[13x10],T_c[1x10])->(x_next[13x10],c_next[36x10],log[34x10],code[1x10],diag[6x10]) */
 static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+5, *w00=w+428, *w01=w+441, w07, *w08=w+477, w09, *w10=w+490, *w11=w+503, *w12=w+539, w13, *w14=w+573, *w15=w+579;
   casadi_real w16, *w17=w+613, *w18=w+619, *w19=w+655, w20, *w21=w+689, *w22=w+695, *w23=w+731, w24, *w25=w+765, *w26=w+771, *w27=w+807;
@@ -29097,11 +29097,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w14;
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w10, 13, res[0]);
-  wr02 = arg[2] ? arg[2]+75 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+75 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+75 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+78 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+78 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+78 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+12 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+45 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+62 : casadi_zeros;
   w07 = arg[7] ? arg[7][1] : 0;
   wr00 = arg[8] ? arg[8]+13 : casadi_zeros;
   w09 = arg[9] ? arg[9][1] : 0;
@@ -29122,11 +29122,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w17;
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+13);
-  wr02 = arg[2] ? arg[2]+150 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+150 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+150 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+156 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+156 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+156 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+24 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+90 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+124 : casadi_zeros;
   w07 = arg[7] ? arg[7][2] : 0;
   wr10 = arg[8] ? arg[8]+26 : casadi_zeros;
   w09 = arg[9] ? arg[9][2] : 0;
@@ -29147,11 +29147,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w21;
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+26);
-  wr02 = arg[2] ? arg[2]+225 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+225 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+225 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+234 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+234 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+234 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+36 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+135 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+186 : casadi_zeros;
   w07 = arg[7] ? arg[7][3] : 0;
   wr08 = arg[8] ? arg[8]+39 : casadi_zeros;
   w09 = arg[9] ? arg[9][3] : 0;
@@ -29172,11 +29172,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w25;
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w10, 13, res[0]+39);
-  wr02 = arg[2] ? arg[2]+300 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+300 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+300 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+312 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+312 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+312 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+48 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+180 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+248 : casadi_zeros;
   w07 = arg[7] ? arg[7][4] : 0;
   wr00 = arg[8] ? arg[8]+52 : casadi_zeros;
   w09 = arg[9] ? arg[9][4] : 0;
@@ -29197,11 +29197,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w29;
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+52);
-  wr02 = arg[2] ? arg[2]+375 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+375 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+375 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+390 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+390 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+390 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+60 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+225 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+310 : casadi_zeros;
   w07 = arg[7] ? arg[7][5] : 0;
   wr10 = arg[8] ? arg[8]+65 : casadi_zeros;
   w09 = arg[9] ? arg[9][5] : 0;
@@ -29222,11 +29222,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w33;
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+65);
-  wr02 = arg[2] ? arg[2]+450 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+450 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+450 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+468 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+468 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+468 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+72 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+270 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+372 : casadi_zeros;
   w07 = arg[7] ? arg[7][6] : 0;
   wr08 = arg[8] ? arg[8]+78 : casadi_zeros;
   w09 = arg[9] ? arg[9][6] : 0;
@@ -29247,11 +29247,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w37;
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w10, 13, res[0]+78);
-  wr02 = arg[2] ? arg[2]+525 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+525 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+525 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+546 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+546 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+546 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+84 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+315 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+434 : casadi_zeros;
   w07 = arg[7] ? arg[7][7] : 0;
   wr00 = arg[8] ? arg[8]+91 : casadi_zeros;
   w09 = arg[9] ? arg[9][7] : 0;
@@ -29272,11 +29272,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w41;
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+91);
-  wr02 = arg[2] ? arg[2]+600 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+600 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+600 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+624 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+624 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+624 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+96 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+360 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+496 : casadi_zeros;
   w07 = arg[7] ? arg[7][8] : 0;
   wr10 = arg[8] ? arg[8]+104 : casadi_zeros;
   w09 = arg[9] ? arg[9][8] : 0;
@@ -29297,11 +29297,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w45;
   if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+104);
-  wr02 = arg[2] ? arg[2]+675 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+675 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+675 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+702 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+702 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+702 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+108 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+405 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+558 : casadi_zeros;
   w07 = arg[7] ? arg[7][9] : 0;
   wr08 = arg[8] ? arg[8]+117 : casadi_zeros;
   w09 = arg[9] ? arg[9][9] : 0;
@@ -29365,11 +29365,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_sampled_acc:(x[13],c[36],exo_a[75x50],exo_b[75x50],exo_c[75x50],noise[12x50],par[45x50],dt[1x50],flags[13x50],T_c[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
+/* chunk_sampled_acc:(x[13],c[36],exo_a[78x50],exo_b[78x50],exo_c[78x50],noise[12x50],par[62x50],dt[1x50],flags[13x50],T_c[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
 static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+5, *w00=w+1521, *w01=w+1534, *w08=w+1570, *w10=w+1700, *w11=w+1830, *w12=w+2190, *w13=w+2530, *w14=w+2540, *w15=w+2600, *w16=w+2960, *w17=w+3300;
-  casadi_real *w18=w+3310, *w19=w+3370, *w20=w+3730, *w21=w+4070, *w22=w+4080, *w23=w+4140, *w24=w+4500, *w25=w+4840, *w26=w+4850, *w27=w+4910, *w28=w+5270, *w29=w+5610;
-  casadi_real *w30=w+5620;
+  casadi_real **res1=res+5, *w00=w+1547, *w01=w+1560, *w08=w+1596, *w10=w+1726, *w11=w+1856, *w12=w+2216, *w13=w+2556, *w14=w+2566, *w15=w+2626, *w16=w+2986, *w17=w+3326;
+  casadi_real *w18=w+3336, *w19=w+3396, *w20=w+3756, *w21=w+4096, *w22=w+4106, *w23=w+4166, *w24=w+4526, *w25=w+4866, *w26=w+4876, *w27=w+4936, *w28=w+5296, *w29=w+5636;
+  casadi_real *w30=w+5646;
   const casadi_real **arg1=arg+10, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07, *wr08, *wr09, *wr10;
   wr00 = arg[0] ? arg[0] : casadi_zeros;
   wr01 = arg[1] ? arg[1] : casadi_zeros;
@@ -29400,11 +29400,11 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_copy(w10, 130, res[0]);
   casadi_copy(w10+117, 13, w00);
   casadi_copy(w11+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+750 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+750 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+750 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+780 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+780 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+780 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+120 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+450 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+620 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+10 : casadi_zeros;
   wr10 = arg[8] ? arg[8]+130 : casadi_zeros;
   wr09 = arg[9] ? arg[9]+10 : casadi_zeros;
@@ -29427,11 +29427,11 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]) casadi_copy(w08, 130, res[0]+130);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w15+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+1500 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+1500 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+1500 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+1560 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+1560 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+1560 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+240 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+900 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+1240 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+20 : casadi_zeros;
   wr08 = arg[8] ? arg[8]+260 : casadi_zeros;
   wr09 = arg[9] ? arg[9]+20 : casadi_zeros;
@@ -29454,11 +29454,11 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]) casadi_copy(w10, 130, res[0]+260);
   casadi_copy(w10+117, 13, w00);
   casadi_copy(w19+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+2250 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+2250 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+2250 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+2340 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+2340 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+2340 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+360 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+1350 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+1860 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+30 : casadi_zeros;
   wr10 = arg[8] ? arg[8]+390 : casadi_zeros;
   wr09 = arg[9] ? arg[9]+30 : casadi_zeros;
@@ -29481,11 +29481,11 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]) casadi_copy(w08, 130, res[0]+390);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w23+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+3000 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+3000 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+3000 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+3120 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+3120 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+3120 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+480 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+1800 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+2480 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+40 : casadi_zeros;
   wr08 = arg[8] ? arg[8]+520 : casadi_zeros;
   wr09 = arg[9] ? arg[9]+40 : casadi_zeros;
@@ -29529,9 +29529,9 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_sampled:(x[13],c[36],exo_a[75x50],exo_b[75x50],exo_c[75x50],noise[12x50],par[45x50],dt[1x50],flags[13x50],T_c[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
+/* chunk_sampled:(x[13],c[36],exo_a[78x50],exo_b[78x50],exo_c[78x50],noise[12x50],par[62x50],dt[1x50],flags[13x50],T_c[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
 static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+5, *w10=w+8520, *w11=w+9170, *w12=w+10970, *w13=w+12670, *w14=w+12720;
+  casadi_real **res1=res+5, *w10=w+8806, *w11=w+9456, *w12=w+11256, *w13=w+12956, *w14=w+13006;
   const casadi_real **arg1=arg+10, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07, *wr08, *wr09;
   wr00 = arg[0] ? arg[0] : casadi_zeros;
   wr01 = arg[1] ? arg[1] : casadi_zeros;
@@ -29652,7 +29652,7 @@ CASADI_SYMBOL_EXPORT int chunk_sampled_work(casadi_int *sz_arg, casadi_int* sz_r
   if (sz_arg) *sz_arg = 40;
   if (sz_res) *sz_res = 20;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 13020;
+  if (sz_w) *sz_w = 13306;
   return 0;
 }
 
@@ -29660,11 +29660,11 @@ CASADI_SYMBOL_EXPORT int chunk_sampled_work_bytes(casadi_int *sz_arg, casadi_int
   if (sz_arg) *sz_arg = 40*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 20*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 13020*sizeof(casadi_real);
+  if (sz_w) *sz_w = 13306*sizeof(casadi_real);
   return 0;
 }
 
-/* stage_baseline:(x[13],c[36],exo[75],noise[12],par[45])->(x_dot[13],c_dot[36],log[34],diag[6],u[5]) */
+/* stage_baseline:(x[13],c[36],exo[78],noise[12],par[62])->(x_dot[13],c_dot[36],log[34],diag[6],u[5]) */
 static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -31329,7 +31329,7 @@ CASADI_SYMBOL_EXPORT int stage_baseline_work_bytes(casadi_int *sz_arg, casadi_in
   return 0;
 }
 
-/* sample_update_baseline:(x[13],c[36],exo[75],noise[12],par[45],flags[13],T_c)->(c_next[36],w_8,s1_x_h,R_hat[9],truth_q[7],cos_delta) */
+/* sample_update_baseline:(x[13],c[36],exo[78],noise[12],par[62],flags[13],T_c)->(c_next[36],w_8,s1_x_h,R_hat[9],truth_q[7],cos_delta) */
 static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -33854,7 +33854,7 @@ CASADI_SYMBOL_EXPORT int sample_update_baseline_work_bytes(casadi_int *sz_arg, c
   return 0;
 }
 
-/* held_stage_baseline:(i0[13],i1[36],i2[75],i3[45],i4)->(o0[13],o1) */
+/* held_stage_baseline:(i0[13],i1[36],i2[78],i3[62],i4)->(o0[13],o1) */
 static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -34548,7 +34548,7 @@ CASADI_SYMBOL_EXPORT int applied_baseline_work_bytes(casadi_int *sz_arg, casadi_
   return 0;
 }
 
-/* step_continuous_baseline:(x[13],c[36],exo_a[75],exo_b[75],exo_c[75],noise[12],par[45],dt)->(x_next[13],c_next[36],log[34],code,diag[6]) */
+/* step_continuous_baseline:(x[13],c[36],exo_a[78],exo_b[78],exo_c[78],noise[12],par[62],dt)->(x_next[13],c_next[36],log[34],code,diag[6]) */
 static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -40706,7 +40706,7 @@ CASADI_SYMBOL_EXPORT int step_continuous_baseline_work_bytes(casadi_int *sz_arg,
   return 0;
 }
 
-/* step_sampled_baseline:(x[13],c[36],exo_a[75],exo_b[75],exo_c[75],noise[12],par[45],dt,flags[13],T_c)->(x_next[13],c_next[36],log[34],code,diag[6]) */
+/* step_sampled_baseline:(x[13],c[36],exo_a[78],exo_b[78],exo_c[78],noise[12],par[62],dt,flags[13],T_c)->(x_next[13],c_next[36],log[34],code,diag[6]) */
 static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -44628,7 +44628,7 @@ CASADI_SYMBOL_EXPORT int step_sampled_baseline_work_bytes(casadi_int *sz_arg, ca
   return 0;
 }
 
-/* step_continuous_baseline_acc10:(x[13],c[36],exo_a[75x10],exo_b[75x10],exo_c[75x10],noise[12x10],par[45x10],dt[1x10])->(x_next[13x10],c_next[36x10],log[34x10],code[1x10],diag[6x10]) */
+/* step_continuous_baseline_acc10:(x[13],c[36],exo_a[78x10],exo_b[78x10],exo_c[78x10],noise[12x10],par[62x10],dt[1x10])->(x_next[13x10],c_next[36x10],log[34x10],code[1x10],diag[6x10]) */
 static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+5, *w00=w+332, *w01=w+345, w07, *w08=w+381, *w09=w+394, *w10=w+430, w11, *w12=w+464, *w13=w+470, w14, *w15=w+504;
   casadi_real *w16=w+510, *w17=w+546, w18, *w19=w+580, *w20=w+586, *w21=w+622, w22, *w23=w+656, *w24=w+662, *w25=w+698, w26, *w27=w+732;
@@ -44658,11 +44658,11 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w12;
   if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w08, 13, res[0]);
-  wr02 = arg[2] ? arg[2]+75 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+75 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+75 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+78 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+78 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+78 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+12 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+45 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+62 : casadi_zeros;
   w07 = arg[7] ? arg[7][1] : 0;
   arg1[0]=w08;
   arg1[1]=w09;
@@ -44679,11 +44679,11 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w15;
   if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+13);
-  wr02 = arg[2] ? arg[2]+150 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+150 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+150 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+156 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+156 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+156 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+24 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+90 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+124 : casadi_zeros;
   w07 = arg[7] ? arg[7][2] : 0;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -44700,11 +44700,11 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w19;
   if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+26);
-  wr02 = arg[2] ? arg[2]+225 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+225 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+225 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+234 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+234 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+234 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+36 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+135 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+186 : casadi_zeros;
   w07 = arg[7] ? arg[7][3] : 0;
   arg1[0]=w08;
   arg1[1]=w16;
@@ -44721,11 +44721,11 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w23;
   if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+39);
-  wr02 = arg[2] ? arg[2]+300 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+300 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+300 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+312 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+312 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+312 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+48 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+180 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+248 : casadi_zeros;
   w07 = arg[7] ? arg[7][4] : 0;
   arg1[0]=w00;
   arg1[1]=w20;
@@ -44742,11 +44742,11 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w27;
   if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+52);
-  wr02 = arg[2] ? arg[2]+375 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+375 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+375 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+390 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+390 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+390 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+60 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+225 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+310 : casadi_zeros;
   w07 = arg[7] ? arg[7][5] : 0;
   arg1[0]=w08;
   arg1[1]=w24;
@@ -44763,11 +44763,11 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w31;
   if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+65);
-  wr02 = arg[2] ? arg[2]+450 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+450 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+450 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+468 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+468 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+468 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+72 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+270 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+372 : casadi_zeros;
   w07 = arg[7] ? arg[7][6] : 0;
   arg1[0]=w00;
   arg1[1]=w28;
@@ -44784,11 +44784,11 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w35;
   if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+78);
-  wr02 = arg[2] ? arg[2]+525 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+525 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+525 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+546 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+546 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+546 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+84 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+315 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+434 : casadi_zeros;
   w07 = arg[7] ? arg[7][7] : 0;
   arg1[0]=w08;
   arg1[1]=w32;
@@ -44805,11 +44805,11 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w39;
   if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+91);
-  wr02 = arg[2] ? arg[2]+600 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+600 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+600 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+624 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+624 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+624 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+96 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+360 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+496 : casadi_zeros;
   w07 = arg[7] ? arg[7][8] : 0;
   arg1[0]=w00;
   arg1[1]=w36;
@@ -44826,11 +44826,11 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w43;
   if (casadi_f18(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+104);
-  wr02 = arg[2] ? arg[2]+675 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+675 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+675 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+702 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+702 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+702 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+108 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+405 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+558 : casadi_zeros;
   w07 = arg[7] ? arg[7][9] : 0;
   arg1[0]=w08;
   arg1[1]=w40;
@@ -44890,10 +44890,10 @@ static int casadi_f22(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_continuous_baseline_acc:(x[13],c[36],exo_a[75x50],exo_b[75x50],exo_c[75x50],noise[12x50],par[45x50],dt[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
+/* chunk_continuous_baseline_acc:(x[13],c[36],exo_a[78x50],exo_b[78x50],exo_c[78x50],noise[12x50],par[62x50],dt[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
 static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+5, *w00=w+1411, *w01=w+1424, *w08=w+1460, *w09=w+1590, *w10=w+1950, *w11=w+2290, *w12=w+2300, *w13=w+2360, *w14=w+2720, *w15=w+3060, *w16=w+3070;
-  casadi_real *w17=w+3130, *w18=w+3490, *w19=w+3830, *w20=w+3840, *w21=w+3900, *w22=w+4260, *w23=w+4600, *w24=w+4610, *w25=w+4670, *w26=w+5030, *w27=w+5370, *w28=w+5380;
+  casadi_real **res1=res+5, *w00=w+1437, *w01=w+1450, *w08=w+1486, *w09=w+1616, *w10=w+1976, *w11=w+2316, *w12=w+2326, *w13=w+2386, *w14=w+2746, *w15=w+3086, *w16=w+3096;
+  casadi_real *w17=w+3156, *w18=w+3516, *w19=w+3856, *w20=w+3866, *w21=w+3926, *w22=w+4286, *w23=w+4626, *w24=w+4636, *w25=w+4696, *w26=w+5056, *w27=w+5396, *w28=w+5406;
   const casadi_real **arg1=arg+8, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07;
   wr00 = arg[0] ? arg[0] : casadi_zeros;
   wr01 = arg[1] ? arg[1] : casadi_zeros;
@@ -44920,11 +44920,11 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_copy(w08, 130, res[0]);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w09+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+750 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+750 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+750 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+780 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+780 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+780 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+120 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+450 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+620 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+10 : casadi_zeros;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -44943,11 +44943,11 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]) casadi_copy(w08, 130, res[0]+130);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w13+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+1500 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+1500 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+1500 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+1560 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+1560 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+1560 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+240 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+900 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+1240 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+20 : casadi_zeros;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -44966,11 +44966,11 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]) casadi_copy(w08, 130, res[0]+260);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w17+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+2250 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+2250 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+2250 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+2340 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+2340 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+2340 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+360 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+1350 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+1860 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+30 : casadi_zeros;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -44989,11 +44989,11 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]) casadi_copy(w08, 130, res[0]+390);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w21+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+3000 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+3000 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+3000 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+3120 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+3120 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+3120 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+480 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+1800 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+2480 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+40 : casadi_zeros;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -45033,9 +45033,9 @@ static int casadi_f21(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_continuous_baseline:(x[13],c[36],exo_a[75x50],exo_b[75x50],exo_c[75x50],noise[12x50],par[45x50],dt[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
+/* chunk_continuous_baseline:(x[13],c[36],exo_a[78x50],exo_b[78x50],exo_c[78x50],noise[12x50],par[62x50],dt[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
 static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+5, *w08=w+8270, *w09=w+8920, *w10=w+10720, *w11=w+12420, *w12=w+12470;
+  casadi_real **res1=res+5, *w08=w+8556, *w09=w+9206, *w10=w+11006, *w11=w+12706, *w12=w+12756;
   const casadi_real **arg1=arg+8, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07;
   wr00 = arg[0] ? arg[0] : casadi_zeros;
   wr01 = arg[1] ? arg[1] : casadi_zeros;
@@ -45148,7 +45148,7 @@ CASADI_SYMBOL_EXPORT int chunk_continuous_baseline_work(casadi_int *sz_arg, casa
   if (sz_arg) *sz_arg = 32;
   if (sz_res) *sz_res = 20;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 12770;
+  if (sz_w) *sz_w = 13056;
   return 0;
 }
 
@@ -45156,11 +45156,11 @@ CASADI_SYMBOL_EXPORT int chunk_continuous_baseline_work_bytes(casadi_int *sz_arg
   if (sz_arg) *sz_arg = 32*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 20*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 12770*sizeof(casadi_real);
+  if (sz_w) *sz_w = 13056*sizeof(casadi_real);
   return 0;
 }
 
-/* step_sampled_baseline_acc10:(x[13],c[36],exo_a[75x10],exo_b[75x10],exo_c[75x10],noise[12x10],par[45x10],dt[1x10],flags[13x10],T_c[1x10])->(x_next[13x10],c_next[36x10],log[34x10],code[1x10],diag[6x10]) */
+/* step_sampled_baseline_acc10:(x[13],c[36],exo_a[78x10],exo_b[78x10],exo_c[78x10],noise[12x10],par[62x10],dt[1x10],flags[13x10],T_c[1x10])->(x_next[13x10],c_next[36x10],log[34x10],code[1x10],diag[6x10]) */
 static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+5, *w00=w+196, *w01=w+209, w07, *w08=w+245, w09, *w10=w+258, *w11=w+271, *w12=w+307, w13, *w14=w+341, *w15=w+347;
   casadi_real w16, *w17=w+381, *w18=w+387, *w19=w+423, w20, *w21=w+457, *w22=w+463, *w23=w+499, w24, *w25=w+533, *w26=w+539, *w27=w+575;
@@ -45194,11 +45194,11 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w14;
   if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w10, 13, res[0]);
-  wr02 = arg[2] ? arg[2]+75 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+75 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+75 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+78 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+78 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+78 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+12 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+45 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+62 : casadi_zeros;
   w07 = arg[7] ? arg[7][1] : 0;
   wr00 = arg[8] ? arg[8]+13 : casadi_zeros;
   w09 = arg[9] ? arg[9][1] : 0;
@@ -45219,11 +45219,11 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w17;
   if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+13);
-  wr02 = arg[2] ? arg[2]+150 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+150 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+150 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+156 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+156 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+156 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+24 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+90 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+124 : casadi_zeros;
   w07 = arg[7] ? arg[7][2] : 0;
   wr10 = arg[8] ? arg[8]+26 : casadi_zeros;
   w09 = arg[9] ? arg[9][2] : 0;
@@ -45244,11 +45244,11 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w21;
   if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+26);
-  wr02 = arg[2] ? arg[2]+225 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+225 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+225 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+234 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+234 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+234 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+36 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+135 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+186 : casadi_zeros;
   w07 = arg[7] ? arg[7][3] : 0;
   wr08 = arg[8] ? arg[8]+39 : casadi_zeros;
   w09 = arg[9] ? arg[9][3] : 0;
@@ -45269,11 +45269,11 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w25;
   if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w10, 13, res[0]+39);
-  wr02 = arg[2] ? arg[2]+300 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+300 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+300 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+312 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+312 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+312 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+48 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+180 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+248 : casadi_zeros;
   w07 = arg[7] ? arg[7][4] : 0;
   wr00 = arg[8] ? arg[8]+52 : casadi_zeros;
   w09 = arg[9] ? arg[9][4] : 0;
@@ -45294,11 +45294,11 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w29;
   if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+52);
-  wr02 = arg[2] ? arg[2]+375 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+375 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+375 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+390 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+390 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+390 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+60 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+225 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+310 : casadi_zeros;
   w07 = arg[7] ? arg[7][5] : 0;
   wr10 = arg[8] ? arg[8]+65 : casadi_zeros;
   w09 = arg[9] ? arg[9][5] : 0;
@@ -45319,11 +45319,11 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w33;
   if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+65);
-  wr02 = arg[2] ? arg[2]+450 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+450 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+450 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+468 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+468 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+468 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+72 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+270 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+372 : casadi_zeros;
   w07 = arg[7] ? arg[7][6] : 0;
   wr08 = arg[8] ? arg[8]+78 : casadi_zeros;
   w09 = arg[9] ? arg[9][6] : 0;
@@ -45344,11 +45344,11 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w37;
   if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w10, 13, res[0]+78);
-  wr02 = arg[2] ? arg[2]+525 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+525 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+525 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+546 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+546 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+546 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+84 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+315 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+434 : casadi_zeros;
   w07 = arg[7] ? arg[7][7] : 0;
   wr00 = arg[8] ? arg[8]+91 : casadi_zeros;
   w09 = arg[9] ? arg[9][7] : 0;
@@ -45369,11 +45369,11 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w41;
   if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+91);
-  wr02 = arg[2] ? arg[2]+600 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+600 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+600 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+624 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+624 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+624 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+96 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+360 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+496 : casadi_zeros;
   w07 = arg[7] ? arg[7][8] : 0;
   wr10 = arg[8] ? arg[8]+104 : casadi_zeros;
   w09 = arg[9] ? arg[9][8] : 0;
@@ -45394,11 +45394,11 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w45;
   if (casadi_f19(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+104);
-  wr02 = arg[2] ? arg[2]+675 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+675 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+675 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+702 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+702 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+702 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+108 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+405 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+558 : casadi_zeros;
   w07 = arg[7] ? arg[7][9] : 0;
   wr08 = arg[8] ? arg[8]+117 : casadi_zeros;
   w09 = arg[9] ? arg[9][9] : 0;
@@ -45462,11 +45462,11 @@ static int casadi_f25(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_sampled_baseline_acc:(x[13],c[36],exo_a[75x50],exo_b[75x50],exo_c[75x50],noise[12x50],par[45x50],dt[1x50],flags[13x50],T_c[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
+/* chunk_sampled_baseline_acc:(x[13],c[36],exo_a[78x50],exo_b[78x50],exo_c[78x50],noise[12x50],par[62x50],dt[1x50],flags[13x50],T_c[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
 static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+5, *w00=w+1289, *w01=w+1302, *w08=w+1338, *w10=w+1468, *w11=w+1598, *w12=w+1958, *w13=w+2298, *w14=w+2308, *w15=w+2368, *w16=w+2728, *w17=w+3068;
-  casadi_real *w18=w+3078, *w19=w+3138, *w20=w+3498, *w21=w+3838, *w22=w+3848, *w23=w+3908, *w24=w+4268, *w25=w+4608, *w26=w+4618, *w27=w+4678, *w28=w+5038, *w29=w+5378;
-  casadi_real *w30=w+5388;
+  casadi_real **res1=res+5, *w00=w+1315, *w01=w+1328, *w08=w+1364, *w10=w+1494, *w11=w+1624, *w12=w+1984, *w13=w+2324, *w14=w+2334, *w15=w+2394, *w16=w+2754, *w17=w+3094;
+  casadi_real *w18=w+3104, *w19=w+3164, *w20=w+3524, *w21=w+3864, *w22=w+3874, *w23=w+3934, *w24=w+4294, *w25=w+4634, *w26=w+4644, *w27=w+4704, *w28=w+5064, *w29=w+5404;
+  casadi_real *w30=w+5414;
   const casadi_real **arg1=arg+10, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07, *wr08, *wr09, *wr10;
   wr00 = arg[0] ? arg[0] : casadi_zeros;
   wr01 = arg[1] ? arg[1] : casadi_zeros;
@@ -45497,11 +45497,11 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_copy(w10, 130, res[0]);
   casadi_copy(w10+117, 13, w00);
   casadi_copy(w11+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+750 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+750 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+750 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+780 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+780 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+780 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+120 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+450 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+620 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+10 : casadi_zeros;
   wr10 = arg[8] ? arg[8]+130 : casadi_zeros;
   wr09 = arg[9] ? arg[9]+10 : casadi_zeros;
@@ -45524,11 +45524,11 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]) casadi_copy(w08, 130, res[0]+130);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w15+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+1500 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+1500 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+1500 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+1560 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+1560 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+1560 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+240 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+900 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+1240 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+20 : casadi_zeros;
   wr08 = arg[8] ? arg[8]+260 : casadi_zeros;
   wr09 = arg[9] ? arg[9]+20 : casadi_zeros;
@@ -45551,11 +45551,11 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]) casadi_copy(w10, 130, res[0]+260);
   casadi_copy(w10+117, 13, w00);
   casadi_copy(w19+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+2250 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+2250 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+2250 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+2340 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+2340 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+2340 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+360 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+1350 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+1860 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+30 : casadi_zeros;
   wr10 = arg[8] ? arg[8]+390 : casadi_zeros;
   wr09 = arg[9] ? arg[9]+30 : casadi_zeros;
@@ -45578,11 +45578,11 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]) casadi_copy(w08, 130, res[0]+390);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w23+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+3000 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+3000 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+3000 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+3120 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+3120 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+3120 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+480 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+1800 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+2480 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+40 : casadi_zeros;
   wr08 = arg[8] ? arg[8]+520 : casadi_zeros;
   wr09 = arg[9] ? arg[9]+40 : casadi_zeros;
@@ -45626,9 +45626,9 @@ static int casadi_f24(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_sampled_baseline:(x[13],c[36],exo_a[75x50],exo_b[75x50],exo_c[75x50],noise[12x50],par[45x50],dt[1x50],flags[13x50],T_c[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
+/* chunk_sampled_baseline:(x[13],c[36],exo_a[78x50],exo_b[78x50],exo_c[78x50],noise[12x50],par[62x50],dt[1x50],flags[13x50],T_c[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
 static int casadi_f23(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+5, *w10=w+8288, *w11=w+8938, *w12=w+10738, *w13=w+12438, *w14=w+12488;
+  casadi_real **res1=res+5, *w10=w+8574, *w11=w+9224, *w12=w+11024, *w13=w+12724, *w14=w+12774;
   const casadi_real **arg1=arg+10, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07, *wr08, *wr09;
   wr00 = arg[0] ? arg[0] : casadi_zeros;
   wr01 = arg[1] ? arg[1] : casadi_zeros;
@@ -45749,7 +45749,7 @@ CASADI_SYMBOL_EXPORT int chunk_sampled_baseline_work(casadi_int *sz_arg, casadi_
   if (sz_arg) *sz_arg = 40;
   if (sz_res) *sz_res = 20;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 12788;
+  if (sz_w) *sz_w = 13074;
   return 0;
 }
 
@@ -45757,7 +45757,7 @@ CASADI_SYMBOL_EXPORT int chunk_sampled_baseline_work_bytes(casadi_int *sz_arg, c
   if (sz_arg) *sz_arg = 40*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 20*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 12788*sizeof(casadi_real);
+  if (sz_w) *sz_w = 13074*sizeof(casadi_real);
   return 0;
 }
 

@@ -20,7 +20,8 @@ from .native import manifest
 
 __all__ = ["Layout", "Params", "layout", "step_layouts", "CODES", "CHUNK",
            "X_BAR", "PLATFORM", "PARAMS", "TRUTH_PARAMS", "YD", "GAINS", "BASELINE_GAINS", "U_BAR", "U",
-           "X", "COMP", "Z_HAT", "MEAS", "C", "EXO", "NOISE", "PAR", "FLAGS", "LOG", "DIAG"]
+           "X", "COMP", "Z_HAT", "MEAS", "C", "EXO", "NOISE", "PAR", "FLAGS", "LOG", "DIAG",
+           "TETHER_PARAMS", "ACTUATOR_PARAMS", "AIR_PARAMS"]
 
 
 class Layout:
@@ -97,6 +98,7 @@ X_BAR, PLATFORM, PARAMS, TRUTH_PARAMS, YD, GAINS, BASELINE_GAINS, U_BAR, U = (
     layout(n) for n in ("x_bar", "platform", "params", "truth_params", "yd", "gains", "baseline_gains", "u_bar", "u"))
 X, COMP, Z_HAT, MEAS, C, EXO, NOISE, PAR, FLAGS, LOG, DIAG = (
     layout(n) for n in ("x", "comp", "z_hat", "meas", "c", "exo", "noise", "par", "flags", "log", "diag"))
+TETHER_PARAMS, ACTUATOR_PARAMS, AIR_PARAMS = (layout(n) for n in ("tether_params", "actuator_params", "air_params"))
 CODES: dict = dict(manifest()["codes"])           # stop codes of the step (bit sum)
 CHUNK: int = int(manifest()["constants"]["chunk"])  # steps per generated chunk call
 

@@ -92,12 +92,17 @@ def _check_delegated(section: str, value, factory) -> None:
 
 
 _POSITIVE = (
-    "vehicle.m_R", "vehicle.J_R", "winch.r_W", "winch.J_W", "environment.g", "truth.*",
+    "vehicle.m_R", "vehicle.J_R", "winch.r_W", "winch.J_W", "environment.g", "truth.*_scale",
+    "truth.tether.ea", "truth.tether.mass_per_length", "truth.tether.diameter", "truth.actuators.thrust_max",
+    "truth.actuators.torque_max", "truth.actuators.winch_torque_max", "truth.actuators.drum_friction_speed",
+    "truth.wind.length_scale", "truth.wind.air_density",
     "observer.epsilon", "sim.duration", "sim.dt", "sim.control_rate", "sensors.*.rate",
     "limits.thrust_max", "limits.winch_torque_max", "metrics.observer_tolerance",
 )
 _NON_NEGATIVE = ("sensors.*.noise_std", "sensors.platform.*_noise_std", "sim.log_every", "sim.seed", "metrics.settle_time",
-                 "observer.attitude_filter_gain")
+                 "observer.attitude_filter_gain", "truth.tether.damping", "truth.tether.drag_coefficient",
+                 "truth.actuators.*_time_constant", "truth.actuators.thrust_min", "truth.actuators.drum_coulomb",
+                 "truth.actuators.drum_viscous", "truth.wind.sigma", "truth.wind.drag_*")
 _NEGATIVE_POLES = ("controller.poles_q", "controller.poles_fpsi", "controller.integral_pole", "observer.roots")
 ENUMS = {
     "sim.mode": ("continuous", "sampled"),
@@ -105,6 +110,8 @@ ENUMS = {
     "sim.on_slack": ("stop", "continue"),
     "controller.kind": ("decoupling", "baseline"),
     "controller.baseline_gains": ("high", "low"),
+    "truth.tether.kind": ("rigid", "elastic", "segments"),
+    "truth.wind.turbulence": ("none", "dryden"),
 }
 
 
@@ -152,6 +159,7 @@ def _check_rules(cfg: dict) -> None:
     dt, duration = flat["sim.dt"], flat["sim.duration"]
     if duration < dt:
         raise ConfigError(f"sim.duration: must be at least sim.dt = {dt!r}, got {duration!r}")
+    _check_truth_rules(flat)
     if flat["sim.mode"] == "sampled":
         rate = flat["sim.control_rate"]
         steps = 1.0 / (dt * rate)
@@ -160,6 +168,23 @@ def _check_rules(cfg: dict) -> None:
                 f"sim.control_rate: {rate!r} Hz must divide 1/sim.dt = {1.0 / dt!r} Hz into an integer "
                 f"number of steps (got {steps!r} steps per control period)"
             )
+
+
+def _check_truth_rules(flat: dict) -> None:
+    """Cross-key rules of [truth.actuators] and [truth.wind] (issue 14)."""
+    dt = flat["sim.dt"]
+    for key in ("truth.actuators.rotor_time_constant", "truth.actuators.winch_time_constant"):
+        tau = flat[key]
+        if 0 < tau < dt:
+            raise ConfigError(f"{key}: a lag of {tau!r} s is shorter than sim.dt = {dt!r} s (use 0 for no lag)")
+    lo, hi = flat["truth.actuators.thrust_min"], flat["truth.actuators.thrust_max"]
+    if not lo < hi:
+        raise ConfigError(f"truth.actuators.thrust_max: must be above thrust_min = {lo!r}, got {hi!r}")
+    if flat["truth.wind.enabled"] and flat["truth.wind.turbulence"] == "dryden":
+        mean = flat["truth.wind.mean"]
+        if math.hypot(mean[0], mean[1]) <= 0:
+            raise ConfigError("truth.wind.mean: Dryden turbulence is carried by the mean wind: it needs a horizontal "
+                              f"mean wind, got {mean!r}")
 
 
 def _floats_like(value, default):

@@ -24,6 +24,7 @@ from ..world import sensors
 from ..world.memo import SampleMemo
 from ..world.platform import make_platform
 from ..world.trajectory import make_trajectory
+from . import truth as truth_models
 
 PLAN_CHECK_PERIOD = 0.01     # s: the desired trajectory is checked with the flat map at 100 Hz
 # the last exo tables and passed plan checks, reused by runs of the same motion and plan (sweeps)
@@ -65,6 +66,7 @@ def exo_rows(t: np.ndarray, platform, trajectory):
     rows[:, EXO["p_C"]], rows[:, EXO["p_C_dot"]], rows[:, EXO["p_C_ddot"]] = ps.p, ps.p_dot, ps.p_ddot
     rows[:, EXO["R_C"]] = plat[:, PLATFORM["R_C"]]      # ... and the true R_C, w_C for the truth
     rows[:, EXO["w_C"]] = ps.w[:, 0, :]
+    rows[:, EXO["wind"]] = 0.0                         # still air ([truth.wind] fills it per run)
     yd = rows[:, EXO["yd"]]
     yd[:, YD["l"]], yd[:, YD["phi"]], yd[:, YD["delta"]] = ds.q[:, 0], ds.q[:, 1], ds.q[:, 2]
     yd[:, YD["f_L"]], yd[:, YD["psi"]] = ds.f_L, ds.psi
@@ -130,7 +132,8 @@ def _par_vector(cfg, nom: Params, tru: Params) -> np.ndarray:
                     gains=_gain_vector(cfg), hgo=hgo_gains(obs["roots"], obs["epsilon"]), h_W=cfg["environment"]["h_W"],
                     feedback_observer=1.0 if cfg["sim"]["feedback"] == "observer" else 0.0,
                     stop_on_slack=1.0 if cfg["sim"]["on_slack"] == "stop" else 0.0,
-                    tau_scale=nom.r_W / tru.r_W, k_att=obs["attitude_filter_gain"])
+                    tau_scale=nom.r_W / tru.r_W, k_att=obs["attitude_filter_gain"],
+                    **truth_models.par_blocks(cfg, tru.r_W))
 
 
 def initial_state(cfg, exo0: np.ndarray, nom: Params, tru: Params):
@@ -197,9 +200,10 @@ def chunk_size() -> int:
 
 
 def step_name(cfg: dict) -> str:
-    """The generated step a config runs: continuous | sampled, with _baseline for controller.kind baseline."""
+    """The generated step a config runs: continuous | sampled, with _baseline for controller.kind baseline and
+    the truth model's suffix ([truth.*], sim.truth.truth_suffix)."""
     return (("sampled" if cfg["sim"]["mode"] == "sampled" else "continuous")
-            + ("_baseline" if cfg["controller"]["kind"] == "baseline" else ""))
+            + ("_baseline" if cfg["controller"]["kind"] == "baseline" else "") + truth_models.truth_suffix(cfg))
 
 
 def prepare(cfg: dict) -> Prepared:
@@ -235,6 +239,8 @@ def prepare(cfg: dict) -> Prepared:
         measured = E_all.copy()
         measured[:, EXO["platform"]] = truncate_platform(
             E_all[:, EXO["platform"]] if plat_meas is None else plat_meas, known)
+    if truth_models.wind_on(cfg):                    # the air velocity of this run (seeded)
+        measured = truth_models.apply_wind(cfg, measured.copy() if measured is E_all else measured, n_pad, dt)
     E_int, E_half = measured[: n_pad + 1], measured[n_pad + 1:]
     plan = np.unique(np.r_[np.arange(0, n_steps + 1, max(1, int(round(PLAN_CHECK_PERIOD / dt)))), n_steps])
     plan_key = None if key is None else (key, tuple(nom.vector()), repr(sorted(cfg["limits"].items())))
@@ -243,16 +249,22 @@ def prepare(cfg: dict) -> Prepared:
         _PLAN_CHECKED.put(plan_key, t_int[plan], True)
 
     x0, c0 = initial_state(cfg, exact[0], nom, tru)
+    function = "chunk_" + step_name(cfg)
+    layouts = step_layouts(function)
+    par = _par_vector(cfg, nom, tru)
+    if layouts["x"].size != x0.size:                 # a truth model with states of its own
+        truth_models.check_step(cfg, float(np.min(exact[plan, EXO["yd"]][:, YD["l"].start])), PAR.split(par)["params_truth"])
+        u0 = truth_models.initial_input(C.split(c0)["u_hold"], nom.r_W / tru.r_W)
+        x0 = truth_models.extend_state(cfg, layouts["x"], x0, u0, measured[0], PAR.split(par))
     errors, _ = sensors.perturbations(cfg["sensors"], n_pad, dt, sim["seed"])
     flags, T_c = None, dt
     if sim["mode"] == "sampled":
         n_c = int(round(1.0 / (float(sim["control_rate"]) * dt)))
         flags = _step_flags(sensors.rates(cfg["sensors"]), n_pad, float(dt), n_c)
         T_c = n_c * dt
-    function = "chunk_" + step_name(cfg)
     return Prepared(cfg, dt, n_steps, chunk, function,
-                    E_int, E_half, errors, flags, T_c, _par_vector(cfg, nom, tru), x0, c0,
-                    t_int, tru, nom, step_layouts(function))
+                    E_int, E_half, errors, flags, T_c, par, x0, c0,
+                    t_int, tru, nom, layouts)
 
 
 @functools.lru_cache(maxsize=4)

@@ -1,0 +1,224 @@
+"""The truth models of issue 14 at run time ([truth.tether], [truth.actuators], [truth.wind]): which
+generated step a config runs, the truth's parameter blocks, the initial state of the new truth states, the
+step-size check of the elastic tether, the extra log columns and the run statistics (slack intervals, snap
+loads, saturation events, wind).
+
+Off (tether rigid, actuators and wind disabled) nothing here changes a run: the step is today's, the par
+blocks are inert and the log has today's columns only.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..errors import PlanError
+from ..layout import ACTUATOR_PARAMS, AIR_PARAMS, EXO, PARAMS, TETHER_PARAMS, TRUTH_PARAMS, U, X
+from ..native import evaluate
+from ..world.wind import wind_rows
+
+__all__ = ["MAX_OMEGA_DT", "SNAP_WINDOW", "apply_wind", "check_step", "extend_state", "extra_log", "initial_input",
+           "par_blocks", "stats", "truth_suffix", "wind_on"]
+
+MAX_OMEGA_DT = 1.0       # elastic: RK4 at omega dt <= 1 (numerical damping ratio <= 0.006, frequency error <= 0.6 %)
+SNAP_WINDOW = 0.25       # s: the snap load is the peak tension within this time after the tether re-tensions
+MAX_LISTED = 50          # slack intervals and snap loads listed in the summary (all are counted)
+_SUFFIX = {"rigid": "", "elastic": "_elastic", "segments": "_segments"}
+
+
+def truth_suffix(cfg: dict) -> str:
+    """The suffix of the generated step of the configured truth ('' = today's rigid truth)."""
+    t = cfg["truth"]
+    kind = t["tether"]["kind"]
+    if kind == "rigid":
+        return "_rigidx" if (t["actuators"]["enabled"] or t["wind"]["enabled"]) else ""
+    return _SUFFIX[kind]
+
+
+def wind_on(cfg: dict) -> bool:
+    return bool(cfg["truth"]["wind"]["enabled"])
+
+
+def par_blocks(cfg: dict, r_W_true: float) -> dict:
+    """The par blocks tether, actuators, air (inert when the models are off)."""
+    t = cfg["truth"]
+    te, a, w = t["tether"], t["actuators"], t["wind"]
+    drag = 0.5 * w["air_density"] * te["drag_coefficient"] * te["diameter"] if w["enabled"] else 0.0
+    tether = TETHER_PARAMS.pack(ea=te["ea"], damping=te["damping"], mass_per_length=te["mass_per_length"],
+                                drag_per_length=drag)
+    if a["enabled"]:
+        act = ACTUATOR_PARAMS.pack(rotor_tau=a["rotor_time_constant"], winch_tau=a["winch_time_constant"],
+                                   thrust_min=a["thrust_min"], thrust_max=a["thrust_max"], torque_max=a["torque_max"],
+                                   winch_max=a["winch_torque_max"] / r_W_true, drum_coulomb=a["drum_coulomb"],
+                                   drum_viscous=a["drum_viscous"], drum_speed=a["drum_friction_speed"])
+    else:                     # no lag, no limits (fmin/fmax with +-inf are exact), no friction
+        inf = math.inf
+        act = ACTUATOR_PARAMS.pack(rotor_tau=0.0, winch_tau=0.0, thrust_min=-inf, thrust_max=inf,
+                                   torque_max=[inf] * 3, winch_max=inf, drum_coulomb=0.0, drum_viscous=0.0,
+                                   drum_speed=1.0)
+    air = AIR_PARAMS.pack(drag_linear=w["drag_linear"] if w["enabled"] else 0.0,
+                          drag_quadratic=w["drag_quadratic"] if w["enabled"] else 0.0)
+    return {"tether": tether, "actuators": act, "air": air}
+
+
+def apply_wind(cfg: dict, rows: np.ndarray, n_pad: int, dt: float) -> np.ndarray:
+    """The exo rows (t_k then t_k + dt/2, as prepare samples them) with the air velocity block filled."""
+    rows[:, EXO["wind"]] = wind_rows(cfg["truth"]["wind"], n_pad, dt, cfg["sim"]["seed"])
+    return rows
+
+
+def _m_eff(params) -> float:
+    """The axial mode's effective mass: the vehicle and the drum in series."""
+    p = PARAMS.split(np.asarray(params))
+    m, J = float(p["m_R"][0]), float(p["J_W_bar"][0])
+    return m * J / (m + J)
+
+
+def check_step(cfg: dict, l_min: float, params_truth: np.ndarray) -> None:
+    """Refuse an elastic tether whose axial mode the step cannot resolve: omega dt <= MAX_OMEGA_DT with
+    omega = sqrt(ea / (l_min m_eff)) at the shortest planned length (RK4 is stable to omega dt = 2.8)."""
+    if cfg["truth"]["tether"]["kind"] != "elastic":
+        return
+    ea, dt = cfg["truth"]["tether"]["ea"], cfg["sim"]["dt"]
+    omega = math.sqrt(ea / (l_min * _m_eff(TRUTH_PARAMS.split(params_truth)["params"])))
+    if omega * dt > MAX_OMEGA_DT:
+        raise PlanError(f"truth.tether.ea = {ea:.6g} N: the axial mode (omega = {omega:.4g} rad/s at l = {l_min:.3g} m) "
+                        f"needs sim.dt <= {MAX_OMEGA_DT / omega:.3g} s (omega dt <= {MAX_OMEGA_DT}), got {dt:.3g} s")
+
+
+def extend_state(cfg: dict, lay, x: np.ndarray, u0: np.ndarray, exo0: np.ndarray, par: dict) -> np.ndarray:
+    """The truth's initial state (layout `lay`) from today's x at t0 and the input u0 applied at t0 (at the
+    true drum). The actuators start at the saturated u0; the elastic tether at the static stretch of the
+    tension the rigid truth has in that state (e_dot = 0); the lumped masses on the chord with the parabolic
+    sag of that tension; the held values zero (the step's tether update sets them)."""
+    if lay.name == X.name:
+        return x
+    e = EXO.split(exo0)
+    A = ACTUATOR_PARAMS.split(par["actuators"])
+    u_sat = np.concatenate([np.clip(u0[0:1], A["thrust_min"], A["thrust_max"]),
+                            np.clip(u0[1:4], -A["torque_max"], A["torque_max"]),
+                            np.clip(u0[4:5], -A["winch_max"], A["winch_max"])])
+    blocks = {**X.split(x), "act_f_R": u_sat[0:1], "act_tau_R": u_sat[1:4], "act_tau_W_bar": u_sat[4:5]}
+    if "l0" in lay:
+        pt = TRUTH_PARAMS.split(par["params_truth"])
+        o = pt["o"]
+        xb = X.split(x)
+        from ..physics.rotations import quat_to_R
+
+        R = quat_to_R(xb["q_R"])
+        Ap, Av = xb["p_R"] + R @ o, xb["v_R"] + R @ np.cross(xb["w_R"], o)
+        r, r_dot = Ap - e["p_C"], Av - e["p_C_dot"]
+        L = float(np.linalg.norm(r))
+        L_dot = float(r @ r_dot) / L
+        plat_w = np.concatenate([e["p_C"], e["p_C_dot"], e["p_C_ddot"]])
+        f_L0 = float(evaluate("truth", x, u0, plat_w, par["params_truth"])[1][0])
+        T = TETHER_PARAMS.split(par["tether"])
+        ea, mu = float(T["ea"][0]), float(T["mass_per_length"][0])
+        g = float(PARAMS.split(pt["params"])["g"][0])
+        path = L
+        if "r_nodes" in lay:
+            n = (lay["r_nodes"].stop - lay["r_nodes"].start) // 3 + 1        # segments
+            s = np.arange(1, n) / n
+            sag = mu * g * L**2 * s * (1 - s) / (2 * max(f_L0, 1e-3))
+            nodes = e["p_C"] + s[:, None] * r[None, :] - sag[:, None] * np.array([0.0, 0.0, 1.0])
+            pts = np.vstack([e["p_C"], nodes, Ap])
+            path = float(np.sum(np.linalg.norm(np.diff(pts, axis=0), axis=1)))
+            vel = e["p_C_dot"] + s[:, None] * r_dot[None, :]
+            blocks.update(r_nodes=nodes.ravel(), v_nodes=vel.ravel())
+            blocks.update({k: np.zeros(lay[k].stop - lay[k].start) for k in lay.names() if k.startswith("held_")})
+        l0 = path / (1 + max(f_L0, 0.0) / ea)
+        blocks.update(l0=[l0], l0_dot=[L_dot * l0 / L])
+    return lay.pack(**blocks)
+
+
+# ---- after the run -----------------------------------------------------------------------------------------
+
+_U_NAMES = ("f_R", "tau_x", "tau_y", "tau_z", "tau_W_bar")
+
+
+def extra_log(cfg: dict, lay, step_log: np.ndarray) -> dict:
+    """The truth's extra log columns {name: values} for the logged rows (none when the models are off):
+    the applied inputs (actuators on), the air velocity (wind on), l0, l0_dot (elastic, segments), the
+    tension at the vehicle end and the sag (segments)."""
+    if lay.name == "log":
+        return {}
+    b = lay.split(step_log)
+    out = {}
+    if cfg["truth"]["actuators"]["enabled"]:
+        out.update({f"{n}_applied": b["u_applied"][:, i] for i, n in enumerate(_U_NAMES)})
+    if wind_on(cfg):
+        out.update({f"wind_{a}": b["wind"][:, i] for i, a in enumerate("xyz")})
+    for k in ("l0", "l0_dot", "f_L_vehicle", "sag"):
+        if k in lay:
+            out[k] = b[k][:, 0]
+    return out
+
+
+def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
+    """[start, stop) index runs where mask is true."""
+    d = np.diff(np.concatenate([[0], mask.astype(np.int8), [0]]))
+    return list(zip(np.flatnonzero(d == 1).tolist(), np.flatnonzero(d == -1).tolist()))
+
+
+def tether_stats(t: np.ndarray, f_L: np.ndarray) -> dict:
+    """Slack intervals (f_L <= 0) and snap loads (peak tension within SNAP_WINDOW after re-tensioning)."""
+    dt = float(t[1] - t[0]) if len(t) > 1 else 0.0
+    runs = _runs(f_L <= 0)
+    intervals, snaps = [], []
+    for i, (a, b) in enumerate(runs):
+        end = float(t[b]) if b < len(t) else float(t[-1]) + dt
+        intervals.append([float(t[a]), end])
+        if b < len(t):                                # re-tensioned at step b
+            stop = min(runs[i + 1][0] if i + 1 < len(runs) else len(t), b + max(1, int(round(SNAP_WINDOW / dt))))
+            k = b + int(np.argmax(f_L[b:stop]))
+            snaps.append({"t": float(t[b]), "t_peak": float(t[k]), "peak_f_L": float(f_L[k])})
+    return {"slack_count": len(runs), "slack_time": float(sum(b - a for a, b in runs) * dt),
+            "slack_intervals": intervals[:MAX_LISTED], "snap_loads": snaps[:MAX_LISTED],
+            "max_snap_load": max((s["peak_f_L"] for s in snaps), default=None),
+            "max_f_L": float(np.max(f_L)) if len(f_L) else None}
+
+
+def actuator_stats(cfg: dict, t: np.ndarray, u_cmd: np.ndarray, r_W_nominal: float) -> dict:
+    """Saturation events (entries into saturation) and time saturated, per input, of the commands."""
+    a = cfg["truth"]["actuators"]
+    dt = float(t[1] - t[0]) if len(t) > 1 else 0.0
+    lo = np.array([a["thrust_min"], *(-np.asarray(a["torque_max"])), -a["winch_torque_max"] / r_W_nominal])
+    hi = np.array([a["thrust_max"], *a["torque_max"], a["winch_torque_max"] / r_W_nominal])
+    out = {}
+    for i, name in enumerate(_U_NAMES):
+        sat = (u_cmd[:, i] < lo[i]) | (u_cmd[:, i] > hi[i])
+        runs = _runs(sat)
+        out[name] = {"events": len(runs), "time": float(sat.sum() * dt)}
+    out["events"] = sum(v["events"] for v in out.values())
+    return out
+
+
+def wind_stats(wind: np.ndarray, v: np.ndarray) -> dict:
+    """Air velocity at the vehicle and airspeed |v - w| over the run."""
+    air = np.linalg.norm(v - wind, axis=1)
+    return {"mean": wind.mean(axis=0).tolist() if len(wind) else None,
+            "std": wind.std(axis=0).tolist() if len(wind) else None,
+            "max_airspeed": float(air.max()) if len(air) else None}
+
+
+def stats(cfg: dict, lay, t: np.ndarray, step_log: np.ndarray, r_W_nominal: float) -> dict:
+    """The truth statistics of a run for summary.json (metrics), from every step's log row up to the stop."""
+    out = {}
+    if lay.name == "log":
+        return out
+    b = lay.split(step_log)
+    if cfg["truth"]["tether"]["kind"] != "rigid":
+        out["tether"] = tether_stats(t, b["f_L"][:, 0])
+    if cfg["truth"]["actuators"]["enabled"]:
+        out["actuators"] = actuator_stats(cfg, t, b["u"], r_W_nominal)
+    if wind_on(cfg):
+        out["wind"] = wind_stats(b["wind"], X.split(b["x"])["v_R"])
+    return out
+
+
+def initial_input(u_hold0: np.ndarray, tau_scale: float) -> np.ndarray:
+    """The input applied at t0 as the truth receives it (the winch torque at the true drum): both controllers
+    apply the plan's u0, held in c0's u_hold."""
+    u = np.array(u_hold0, dtype=float)
+    u[U.index("tau_W_bar")] *= tau_scale
+    return u
