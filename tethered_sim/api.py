@@ -98,16 +98,18 @@ class Run:
         return f"<Run case {self.case}: {self.status}, {len(self.log)} log rows>"
 
 
-def simulate(config: dict, progress: Callable[[float], None] | None = None, case: str = "a") -> Run:
+def simulate(config: dict, progress: Callable[[float], None] | None = None, case: str = "a",
+             controller=None) -> Run:
     """Run one configuration (a dict from :func:`load_config`, edited or not) and return its :class:`Run`.
 
     The configuration is validated first. A plan the flat map rejects raises PlanError (the time and the
     condition); a run that stops early (slack link, ...) is a Run whose status says why and when.
+    `controller`: your own controller object (controller.kind = "python"; see tethered_sim.sim.external).
     """
     if not isinstance(config, dict):
         raise ConfigError(f"configuration: expected a dict from load_config, got {type(config).__name__}")
     cfg = validate(config)
-    return Run(run_simulation(cfg, progress=progress), cfg, case)
+    return Run(run_simulation(cfg, progress=progress, controller=controller), cfg, case)
 
 
 class SweepResult:
@@ -126,7 +128,7 @@ class SweepResult:
 
     def summary(self) -> dict:
         """Success rate, percentiles, worst and failed runs (what summary.json holds)."""
-        from .sweep.summary import summarize
+        from .campaign.summary import summarize
 
         return summarize(self.campaign)
 
@@ -137,7 +139,7 @@ class SweepResult:
 
     def save(self, out_dir, plots: bool = True) -> Path:
         """runs.csv, summary.json, summary.md and plots into out_dir, as `tethered-sim sweep --out` does."""
-        from .sweep.summary import write_outputs
+        from .campaign.summary import write_outputs
 
         return write_outputs(out_dir, self.campaign, plots=plots)
 
@@ -152,8 +154,8 @@ def sweep(spec, runs: int | None = None, workers: int = 1, seed: int | None = No
 
     `runs` defaults to the file's `runs`, else 100. Ctrl-C keeps the finished runs (``interrupted``).
     """
-    from .sweep.run import run_campaign
-    from .sweep.spec import SweepSpec, load_sweep, parse_sweep
+    from .campaign.run import run_campaign
+    from .campaign.spec import SweepSpec, load_sweep, parse_sweep
 
     if isinstance(spec, (str, Path)):
         spec = load_sweep(spec)

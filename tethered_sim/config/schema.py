@@ -108,7 +108,7 @@ ENUMS = {
     "sim.mode": ("continuous", "sampled"),
     "sim.feedback": ("observer", "state"),
     "sim.on_slack": ("stop", "continue"),
-    "controller.kind": ("decoupling", "baseline"),
+    "controller.kind": ("decoupling", "baseline", "python", "compiled"),
     "controller.baseline_gains": ("high", "low"),
     "truth.tether.kind": ("rigid", "elastic", "segments"),
     "truth.wind.turbulence": ("none", "dryden"),
@@ -147,6 +147,13 @@ def _check_rules(cfg: dict) -> None:
         if flat[key] not in choices:
             raise ConfigError(f"{key}: must be one of {', '.join(map(repr, choices))}, got {flat[key]!r}")
 
+    kind = flat["controller.kind"]
+    if kind == "python" and flat["sim.mode"] != "sampled":
+        raise ConfigError('controller.kind = "python": a Python controller runs at sim.control_rate; '
+                          'set sim.mode = "sampled"')
+    if kind == "compiled" and not flat["controller.library"]:
+        raise ConfigError('controller.library: controller.kind = "compiled" needs the directory of a generated '
+                          'controller (python -m derivation.user_controller LAW.py --out DIR)')
     nd = flat["controller.platform_derivatives"]
     if not 0 <= nd <= 3:
         raise ConfigError(f"controller.platform_derivatives: must be 0, 1, 2 or 3, got {nd!r}")
@@ -171,7 +178,11 @@ def _check_rules(cfg: dict) -> None:
 
 
 def _check_truth_rules(flat: dict) -> None:
-    """Cross-key rules of [truth.actuators] and [truth.wind] (issue 14)."""
+    """Cross-key rules of [truth.tether], [truth.actuators] and [truth.wind] (issue 14)."""
+    models = (flat["truth.tether.kind"] != "rigid" or flat["truth.actuators.enabled"] or flat["truth.wind.enabled"])
+    if models and flat["controller.kind"] not in ("decoupling", "baseline"):
+        raise ConfigError(f"controller.kind: the truth models ([truth.tether] kind other than rigid, [truth.actuators], "
+                          f"[truth.wind]) run with decoupling or baseline, got {flat['controller.kind']!r}")
     dt = flat["sim.dt"]
     for key in ("truth.actuators.rotor_time_constant", "truth.actuators.winch_time_constant"):
         tau = flat[key]
