@@ -14,7 +14,9 @@ Sections:
      loop alone, and the same sequence of fused chunk calls in raw C
      (bench/loop.c), with a final-state agreement check;
   4. `make generate` and `make build` wall times;
-  5. targets.
+  5. targets;
+  6. sweeps (lane-batched kernels, throughput);
+  7. the truth models of issue 14: the task's loop on each, against the rigid truth.
 Needs only the dev install (numpy, sympy, casadi) and gcc.
 """
 from __future__ import annotations
@@ -466,6 +468,45 @@ def bench_sweep() -> dict:
     return out
 
 
+# ---------------------------------------------------------------- 7. truth models
+
+#: (key, label, --set items): the truth models of issue 14 on the 60 s task, continuous mode
+TRUTH_MODELS = (
+    ("rigid", "rigid link (today's truth)", []),
+    ("rigidx", "rigid + actuators (lag, limits) + wind (Dryden) + drag", [
+        "truth.actuators.enabled=true", "truth.wind.enabled=true", "truth.wind.mean=[2.0, 0.0, 0.0]",
+        "truth.wind.turbulence='dryden'", "truth.wind.sigma=[0.2, 0.2, 0.1]"]),
+    ("elastic", "elastic tether (RK4 at sim.dt, no sub-steps)", ["truth.tether.kind='elastic'"]),
+    ("segments", "segments (implicit Euler, 2 Newton iterations per step)", ["truth.tether.kind='segments'"]),
+)
+TRUTH_ROUNDS = 3
+
+
+def bench_truths() -> dict:
+    """Section 7: the Python loop of the 60 s task on each truth model (interleaved), its ratio to the
+    rigid truth measured in the same rounds, the step's arithmetic operations; and the set-up cost
+    (prepare: the wind's gust stream)."""
+    ops = {n: i["arithmetic_ops"] for n, i in _lib.manifest()["functions"].items()}
+    preps, timers, setups = {}, {}, {}
+    for key, _, sets in TRUTH_MODELS:
+        cfg = load_config(sets=sets + ["sim.on_slack=continue"])
+        preps[key] = sim.prepare(cfg)
+        timers[key] = wall_timer(lambda p=preps[key]: sim.loop(p))
+        setups[key] = wall_timer(lambda c=cfg: sim.prepare(c))
+    log(f"truth models: Python loop x {TRUTH_ROUNDS} rounds")
+    t = interleaved(timers, TRUTH_ROUNDS)
+    ts = interleaved(setups, TRUTH_ROUNDS)
+    out = {}
+    for key, label, _ in TRUTH_MODELS:
+        p = preps[key]
+        step = p.function.replace("chunk_", "step_")
+        out[key] = {"label": label, "function": p.function, "step_ops": ops.get(step), "loop_s": summary(t[key]),
+                    "prepare_s": summary(ts[key]),
+                    "over_rigid": statistics.median(t[key]) / statistics.median(t["rigid"]),
+                    "us_per_step": statistics.median(t[key]) / p.n_steps * 1e6}
+    return out
+
+
 # ---------------------------------------------------------------- 5. targets
 
 def targets(fig: dict) -> dict:
@@ -574,6 +615,14 @@ def table(fig: dict) -> list:
     rows.append(Row(f"{cp['runs']:,}-run campaign, {cp['mode']} mode, {cp['workers']} workers [s]", _num(cp["s"]), "", "1",
                     f"continuous mode at its {SWEEP_RUNS}-run rate: {1000 / fig['sweep']['continuous_2']:.0f} s"))
 
+    tm = fig["truths"]
+    rows.append("7. truth models (issue 14): the 60 s task, continuous mode, Python loop (sim.loop); seconds; "
+                "ratio to the rigid truth in the same rounds")
+    for key, v in tm.items():
+        rows.append(_timing_row(f"{v['label']}: {v['function']}, {v['step_ops']} ops per step", v["loop_s"],
+                                f"{v['over_rigid']:.2f}x rigid, {v['us_per_step']:.1f} µs per step"))
+        rows.append(_timing_row("    prepare (set-up: plan, initial state, gusts)", v["prepare_s"]))
+
     rows.append("5. targets")
     names = {
         "make_generate_s": "make generate [s]",
@@ -643,6 +692,7 @@ def main() -> int:
     fig["make"] = bench_make()
     fig["lanes"] = bench_lanes()
     fig["sweep"] = bench_sweep()
+    fig["truths"] = bench_truths()
     fig["targets"] = targets(fig)
     fig["machine"]["load_average_end"] = load_average()
     fig["bench_wall_s"] = time.perf_counter() - t0

@@ -352,7 +352,7 @@ def _build_kind(fn, K, T) -> list[ca.Function]:
         fns.append(log_row)
     if T.pre_step is not None:
         fns.append(T.pre_step)
-    for f in fns:
+    for f in fns + ([T.rates_function()] if hasattr(T, "rates_function") else []):
         PART_LAYOUTS[f.name()] = {"x": T.x, "log": T.log, "x_pre": T.x}
     steps = _steps(suffix, K, T, stage, update, held_stage, advance, applied, log_row)
     if K.inputs:                     # an external controller: what it reads, as one flat function

@@ -25,12 +25,15 @@ segment's weight and drag. Node masses follow l0 (mu l0 / N); momentum carried b
 modelled.
 
 Integration of the segments. The nodes are light (mu s ~ 1 g against k = EA / s ~ 1e6 N/m: axial modes near
-1e5 rad/s), far beyond an explicit step at 1 ms. `segments_update` takes one linearly implicit Euler step
-(Baraff and Witkin 1998) of the nodes together with the attachment point (effective inverse mass W_A of the
-vehicle at A, non-tether acceleration a_A held) and the drum (inverse inertia, non-tether acceleration held):
-    (I - h M^-1 (h dG/dq + dG/dy)) dy = h (a_slow + M^-1 (G + h dG/dq y)),   y' = y + dy,  q' = q + h y'
-with G(q, y) the tether forces on (nodes, A, drum) at the end of the step (winch exit at t + h), their
-Jacobians exact (CasADi). The step's RK4 then moves the vehicle and the drum with the tether forces of the new
+1e5 rad/s), far beyond an explicit step at 1 ms. `segments_update` takes one implicit Euler step of the
+nodes together with the attachment point (effective inverse mass W_A of the vehicle at A, non-tether
+acceleration a_A held) and the drum (inverse inertia, non-tether acceleration held):
+    y' = y + h (a_slow + M^-1 G(q + h y', y')),   q' = q + h y'
+with G(q, y) the tether forces on (nodes, A, drum) at the end of the step (winch exit at t + h), solved by
+NEWTON Newton iterations from y' = y, the Jacobians exact (CasADi), each linear system block tridiagonal
+plus the drum's row and column. One iteration is the linearly implicit step of Baraff and Witkin (1998);
+the second removes its geometric error, which a stiff tether cannot afford: EA / s ~ 2e6 N/m turns the
+~1e-6 m length error of one linearization into newtons. The step's RK4 then moves the vehicle and the drum with the tether forces of the new
 state held over the step; on a linear spring this scheme is unconditionally stable, with a numerical damping
 ratio h omega / 4 of the vehicle's axial mode (implicit Euler: h omega / 2 for the nodes' modes).
 """
@@ -42,6 +45,8 @@ from .layout import ACTUATOR_PARAMS, AIR_PARAMS, N_SEGMENTS, TETHER_PARAMS
 
 E_Z = ca.DM([0.0, 0.0, 1.0])
 SPEED_EPS = 1e-4     # m/s: |v| -> sqrt(|v|^2 + eps^2) in the segments' drag (a finite Jacobian at v = 0)
+NEWTON = 2           # Newton iterations of the segments' implicit Euler step (the first is Baraff-Witkin's)
+LINE_SEARCH = (0.5, 0.25)   # shorter Newton steps tried (the one of least residual is taken)
 
 
 def skew(v):
@@ -223,14 +228,37 @@ def segments_update(h, r_nodes, v_nodes, p_C, p_C_dot, A, v_A, a_A, W_A, l0, l0_
         return ca.vertcat(*F[1:n], F[n], tens[0]), tens
 
     G_s, _ = forces(qs, ys)
-    G, Gq, Gy = ca.substitute([G_s, ca.jacobian(G_s, qs), ca.jacobian(G_s, ys)], [qs, ys], [q, y])
+    jac = [G_s, ca.jacobian(G_s, qs), ca.jacobian(G_s, ys)]
     m_node = T["mass_per_length"] * l0 / n
     blocks = [ca.SX.eye(3) / m_node] * k + [W_A, inv_J_W]
     Minv = ca.diagcat(*blocks)
     a_slow = ca.vertcat(ca.SX.zeros(3 * k, 1), a_A, a_l0)
-    lhs = ca.SX.eye(q.numel()) - h * Minv @ (h * Gq + Gy)
-    rhs = h * (a_slow + Minv @ (G + h * Gq @ y))
-    y_new = y + _solve_banded(lhs, rhs, k + 1)
+    # Newton on R(y') = y' - y - h (a_slow + M^-1 G(q + h y', y')) = 0 from y' = y (the positions then
+    # predicted by the current velocities: a uniform motion has no spurious stretch)
+    weight = ca.vertcat(ca.repmat(m_node, 3 * k, 1), ca.SX.ones(4, 1))      # of the residual's merit
+
+    def residual(yy):
+        return yy - y - h * (a_slow + Minv @ ca.substitute(G_s, ca.vertcat(qs, ys), ca.vertcat(q + h * yy, yy)))
+
+    def merit(yy):
+        r = residual(yy)
+        return ca.dot(weight * r, r)
+
+    y_new = y
+    for _ in range(NEWTON):
+        G, Gq, Gy = ca.substitute(jac, [qs, ys], [q + h * y_new, y_new])
+        lhs = ca.SX.eye(q.numel()) - h * Minv @ (h * Gq + Gy)
+        res = y_new - y - h * (a_slow + Minv @ G)
+        step = _solve_banded(lhs, res, k + 1)
+        # backtracking on the residual's merit: the full step unless a shorter one does better (a segment
+        # switching between slack and taut makes the full Newton step overshoot)
+        best, best_m = y_new - step, merit(y_new - step)
+        for frac in LINE_SEARCH:
+            cand = y_new - frac * step
+            m_c = merit(cand)
+            better = m_c < best_m
+            best, best_m = ca.if_else(better, cand, best), ca.if_else(better, m_c, best_m)
+        y_new = best
     q_new = q + h * y_new
     G_new, tens = forces(q_new, y_new)
     pts, _ = points(q_new, y_new)

@@ -85,6 +85,17 @@ class _ExtendedTruth:
         """The truth's log row: log's blocks, then the truth's own."""
         return self.log.cat(**LOG.split(log), **self._extra_log(x, u, E, P))
 
+    def rates_function(self) -> ca.Function:
+        """rates<name>(x, u, exo, par) -> (x_dot, f_L, acc, u_applied): the truth alone, as generated for the
+        tests (u as the truth receives it: tau_W_bar at the true drum)."""
+        from .layout import EXO, PAR
+
+        x, u, exo, par = self.x.sym("x"), U.sym("u"), EXO.sym("exo"), PAR.sym("par")
+        P, E = PAR.split(par), EXO.split(exo)
+        x_dot, f_L, acc = self.rates(x, u, E, P)
+        return ca.Function("rates" + self.name, [x, u, exo, par], [x_dot, f_L, acc, self.applied(x, u, P)],
+                           ["x", "u", "exo", "par"], ["x_dot", "f_L", "acc", "u_applied"], {"cse": True})
+
 
 class RigidAirTruth(_ExtendedTruth):
     """The rigid link with actuators, drum friction and drag on the vehicle."""

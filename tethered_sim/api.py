@@ -92,7 +92,7 @@ class Run:
     def save(self, out_dir, plots: bool = True) -> Path:
         """Write log.csv, summary.json and the plots into out_dir, as `tethered-sim run --out` does
         (atomically; a directory this tool did not write is refused with OutDirError)."""
-        return write_results(out_dir, self.log, self.summary(), plots=plots)
+        return write_results(out_dir, self.log, self.summary(), plots=plots, extra=self.result.extra)
 
     def __repr__(self) -> str:
         return f"<Run case {self.case}: {self.status}, {len(self.log)} log rows>"

@@ -57,6 +57,17 @@ def _print_summary(case: str, cfg: dict, result, out: str) -> None:
               else f"observer did not converge{tol_text}")
     if "min_f_L" in m or "max_f_R" in m:
         print(f"min tension f_L = {fmt(m.get('min_f_L'))} N, max thrust f_R = {fmt(m.get('max_f_R'))} N")
+    if "tether" in m:
+        t = m["tether"]
+        print(f"tether: slack {t['slack_count']} time(s), {fmt(t['slack_time'])} s in all; "
+              f"max snap load {fmt(t['max_snap_load'])} N, max tension {fmt(t['max_f_L'])} N")
+    if "actuators" in m:
+        a = m["actuators"]
+        print("saturation events: " + ", ".join(f"{k} {a[k]['events']}" for k in ("f_R", "tau_x", "tau_y", "tau_z",
+                                                                                  "tau_W_bar")))
+    if "wind" in m:
+        mean = m["wind"]["mean"] or []
+        print(f"wind: mean [{', '.join(fmt(v) for v in mean)}] m/s, max airspeed {fmt(m['wind']['max_airspeed'])} m/s")
     print(f"results written to {out}")
 
 
@@ -82,7 +93,7 @@ def cmd_run(args) -> int:
     summary = {"case": args.case, "status": result.status, "params": result.params,
                "config": cfg, "metrics": result.metrics}
     try:
-        write_results(args.out, result.log, summary, plots=not args.no_plots)
+        write_results(args.out, result.log, summary, plots=not args.no_plots, extra=result.extra)
     except TetheredSimError as exc:
         return fail(exc)
     except OSError as exc:

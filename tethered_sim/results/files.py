@@ -17,11 +17,21 @@ from .outdir import OutputDir
 __all__ = ["read_log", "run_dir", "summary_json", "write_csv", "write_results"]
 
 
-def write_csv(path, log) -> None:
-    """Write the log with a header row; floats in shortest repr-exact form (byte-reproducible)."""
+def write_csv(path, log, extra: dict | None = None) -> None:
+    """Write the log with a header row; floats in shortest repr-exact form (byte-reproducible).
+
+    `extra`: further columns {name: values, one per row} after LOG_COLUMNS (the truth models' applied
+    inputs, wind, tether state: tethered_sim.sim.truth.extra_log); none by default."""
     arr = check_log(log)
+    names = list(LOG_COLUMNS)
+    if extra:
+        cols = [np.asarray(v, dtype=float).reshape(-1) for v in extra.values()]
+        if any(len(c) != len(arr) for c in cols):
+            raise ValueError(f"log: extra columns need {len(arr)} rows each")
+        names += list(extra)
+        arr = np.column_stack([arr, *cols])
     with open(path, "w", encoding="utf-8", newline="\n") as fh:
-        fh.write(",".join(LOG_COLUMNS) + "\n")
+        fh.write(",".join(names) + "\n")
         for row in arr.tolist():
             fh.write(",".join(map(repr, row)) + "\n")
 
@@ -76,8 +86,9 @@ def run_dir(out_dir, version: str = "") -> OutputDir:
     return OutputDir(out_dir, "run", version)
 
 
-def write_results(out_dir, log, summary: dict, plots: bool = True, version: str = "") -> Path:
-    """Write log.csv, summary.json and (if `plots`) the PNGs into out_dir, atomically.
+def write_results(out_dir, log, summary: dict, plots: bool = True, version: str = "", extra: dict | None = None) -> Path:
+    """Write log.csv (with the `extra` columns after LOG_COLUMNS, see write_csv), summary.json and (if
+    `plots`) the PNGs into out_dir, atomically.
 
     Everything is written into a temporary sibling directory which replaces out_dir only once
     complete; on any failure out_dir is left as it was. Raises OutDirError for a directory this tool
@@ -86,7 +97,10 @@ def write_results(out_dir, log, summary: dict, plots: bool = True, version: str 
     log = check_log(log)
     text = summary_json(summary)  # NaN and bad types fail before touching the disk
     with run_dir(out_dir, version).writing() as tmp:
-        write_csv(tmp / "log.csv", log)
+        if extra:
+            write_csv(tmp / "log.csv", log, extra)
+        else:
+            write_csv(tmp / "log.csv", log)
         (tmp / "summary.json").write_text(text, encoding="utf-8")
         if plots:
             from .plots import make_plots   # matplotlib only when needed

@@ -2,13 +2,14 @@
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from .log import assemble_log
 from .metrics import metrics as compute_metrics
-from ..layout import CODES, DIAG
+from ..layout import CODES, DIAG, LOG
+from . import truth as truth_models
 from .prepared import Prepared
 
 __all__ = ["SimResult", "finish", "status_text"]
@@ -22,6 +23,7 @@ class SimResult:
     metrics: dict
     wall_time: float
     stopped_at: float | None = None
+    extra: dict = field(default_factory=dict)   # the truth models' log columns {name: (rows,)}, after LOG_COLUMNS
 
 
 def status_text(code: int, diag: np.ndarray, t: float) -> str:
@@ -47,17 +49,19 @@ def finish(p: Prepared, logs, stop_diag, stop_code: int, stop_step: int, wall0: 
     last = stop_step + 1 if stop_code and np.isfinite(logs[stop_step]).all() else stop_step
     log_every = int(cfg["sim"]["log_every"]) or max(1, int(round(0.01 / p.dt)))
     rows = np.arange(0, last, log_every)
-    log = assemble_log(p.t[rows], logs[rows], p.E_int[rows])
+    log = assemble_log(p.t[rows], logs[rows][:, :LOG.size], p.E_int[rows])     # the truth's own blocks follow LOG's
+    extra = truth_models.extra_log(cfg, p.layouts["log"], logs[rows])
     status = "ok" if not stop_code else status_text(stop_code, stop_diag, p.t[stop_step])
     m = compute_metrics(log, settle_time=cfg["metrics"]["settle_time"],
                         observer_tolerance=cfg["metrics"]["observer_tolerance"])
     wall = time.perf_counter() - wall0
+    m.update(truth_models.stats(cfg, p.layouts["log"], p.t[:last], logs[:last], p.nominal.r_W))
     m["wall_time"] = wall
     m["loop_time"] = loop_time
     tru = p.truth
     params = {"m_R": tru.m_R, "J_R": list(tru.J_R), "r_W": tru.r_W, "J_W": tru.J_W, "g": tru.g,
               "link_offset": list(cfg["vehicle"]["link_offset"])}
     return SimResult(log, status, params, m, wall,
-                     stopped_at=None if not stop_code else float(p.t[stop_step]))
+                     stopped_at=None if not stop_code else float(p.t[stop_step]), extra=extra)
 
 

@@ -89,8 +89,9 @@ def check_step(cfg: dict, l_min: float, params_truth: np.ndarray) -> None:
 def extend_state(cfg: dict, lay, x: np.ndarray, u0: np.ndarray, exo0: np.ndarray, par: dict) -> np.ndarray:
     """The truth's initial state (layout `lay`) from today's x at t0 and the input u0 applied at t0 (at the
     true drum). The actuators start at the saturated u0; the elastic tether at the static stretch of the
-    tension the rigid truth has in that state (e_dot = 0); the lumped masses on the chord with the parabolic
-    sag of that tension; the held values zero (the step's tether update sets them)."""
+    tension the rigid truth has in that state (e_dot = 0); the lumped masses evenly on the chord (every
+    segment at that stretch: the tether then sags under its weight within the first steps, ~0.2 mm for
+    the defaults); the held values zero (the step's tether update sets them)."""
     if lay.name == X.name:
         return x
     e = EXO.split(exo0)
@@ -113,20 +114,15 @@ def extend_state(cfg: dict, lay, x: np.ndarray, u0: np.ndarray, exo0: np.ndarray
         plat_w = np.concatenate([e["p_C"], e["p_C_dot"], e["p_C_ddot"]])
         f_L0 = float(evaluate("truth", x, u0, plat_w, par["params_truth"])[1][0])
         T = TETHER_PARAMS.split(par["tether"])
-        ea, mu = float(T["ea"][0]), float(T["mass_per_length"][0])
-        g = float(PARAMS.split(pt["params"])["g"][0])
-        path = L
+        ea = float(T["ea"][0])
         if "r_nodes" in lay:
             n = (lay["r_nodes"].stop - lay["r_nodes"].start) // 3 + 1        # segments
             s = np.arange(1, n) / n
-            sag = mu * g * L**2 * s * (1 - s) / (2 * max(f_L0, 1e-3))
-            nodes = e["p_C"] + s[:, None] * r[None, :] - sag[:, None] * np.array([0.0, 0.0, 1.0])
-            pts = np.vstack([e["p_C"], nodes, Ap])
-            path = float(np.sum(np.linalg.norm(np.diff(pts, axis=0), axis=1)))
+            nodes = e["p_C"] + s[:, None] * r[None, :]     # on the chord: every segment at the same stretch
             vel = e["p_C_dot"] + s[:, None] * r_dot[None, :]
             blocks.update(r_nodes=nodes.ravel(), v_nodes=vel.ravel())
             blocks.update({k: np.zeros(lay[k].stop - lay[k].start) for k in lay.names() if k.startswith("held_")})
-        l0 = path / (1 + max(f_L0, 0.0) / ea)
+        l0 = L / (1 + max(f_L0, 0.0) / ea)
         blocks.update(l0=[l0], l0_dot=[L_dot * l0 / L])
     return lay.pack(**blocks)
 

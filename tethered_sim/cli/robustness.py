@@ -1,0 +1,49 @@
+"""`tethered-sim robustness`: scan tether stiffness, rotor lag and wind for our law and the baselines."""
+from __future__ import annotations
+
+import sys
+
+from ..errors import TetheredSimError
+from ..paper import robustness
+from .common import fail
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("robustness", help="scan tether stiffness, rotor lag and wind; where each controller loses tracking",
+                       description="Run the paper's task on a truth that differs from the controllers' model, one "
+                                   "factor at a time (tether stiffness, rotor time constant, wind), for our law and the "
+                                   "baselines; write robustness.md, robustness.json and one figure per factor to --out.")
+    p.add_argument("--out", default="robustness", metavar="DIR", help="output directory (default: robustness)")
+    p.add_argument("--duration", type=float, metavar="S", default=None,
+                   help="simulated time per run [s] (default: sim.duration, the whole task)")
+    p.add_argument("--no-plots", action="store_true", help="do not draw the figures")
+    p.set_defaults(func=cmd_robustness)
+
+
+def cmd_robustness(args) -> int:
+    try:
+        robustness.report_dir(args.out).check()
+        items = robustness.settings(args.duration)
+    except TetheredSimError as exc:
+        return fail(exc)
+
+    def progress(done, total):
+        if sys.stderr.isatty():
+            print(f"\r  {done}/{total} runs", end="", file=sys.stderr, flush=True)
+
+    try:
+        rows, wall = robustness.run_settings(items, progress)
+        robustness.write_report(args.out, rows, wall, plots=not args.no_plots)
+    except TetheredSimError as exc:
+        return fail(exc)
+    except OSError as exc:
+        return fail(f"cannot write the report to {args.out!r}: {exc.strerror or exc}", 1)
+    if sys.stderr.isatty():
+        print(file=sys.stderr)
+    for b in robustness.boundaries(rows):
+        unit = robustness.FACTORS[b["factor"]][1]
+        lost = "at nominal" if b["nominal_lost"] else ("-" if b["lost_at"] is None else f"{b['lost_at']:g} {unit}")
+        slack = "-" if b["slack_at"] is None else f"{b['slack_at']:g} {unit}"
+        print(f"{b['factor']:<10} {b['controller']:<14} tracking lost: {lost:<12} slack: {slack}")
+    print(f"{len(rows)} runs in {wall:.0f} s; report in {args.out}/robustness.md")
+    return 0

@@ -1,0 +1,227 @@
+"""`tethered-sim robustness`: where each controller stops tracking when the truth departs from its model.
+
+One factor at a time from a nominal truth (the paper's task, case a, on the elastic tether with the default
+2 mm Dyneema, slack allowed: sim.on_slack = continue): the tether's axial stiffness, the rotor time constant
+(actuators on, with their default limits) and the wind (W20 of MIL-F-8785C: mean wind W20 along x and the
+low-altitude Dryden gusts at h = 3 m for that W20, drag on the vehicle). Each setting runs for our law and
+the hierarchical baseline with high and low gains (controller.kind = baseline). A run loses tracking when,
+after metrics.settle_time, the vehicle's position in the platform frame is more than POSITION_LIMIT from
+the desired one or the tension more than TENSION_LIMIT from the desired one, or when it stops; it goes
+slack when the tether's tension is zero at some step. All runs go at once on the lane-batched kernels.
+
+Output (through OutputDir): robustness.md (the boundaries and every run), robustness.json, one figure per
+factor (position and tension errors against the factor, the limits, slack marked).
+"""
+from __future__ import annotations
+
+import math
+import time
+from typing import NamedTuple
+
+import numpy as np
+
+from ..config import load_config
+from ..results.files import summary_json
+from ..results.outdir import OutputDir
+from ..sim.log import col
+from ..world.wind import mil_f_8785c_low_altitude
+
+__all__ = ["CONTROLLERS", "FACTORS", "POSITION_LIMIT", "TENSION_LIMIT", "Setting", "boundaries", "evaluate",
+           "report_dir", "run_settings", "settings", "write_report"]
+
+POSITION_LIMIT = 0.05        # m, position error after settling
+TENSION_LIMIT = 0.25         # N, tension error after settling
+GUST_HEIGHT = 3.0            # m, the height of the Dryden scales (the task circles at 3 m)
+NOMINAL = ["truth.tether.kind='elastic'", "sim.on_slack='continue'"]
+#: (name, label, --set items)
+CONTROLLERS = (("ours", "ours (decoupling + observer)", ["controller.kind='decoupling'"]),
+               ("baseline_high", "baseline, high gains", ["controller.kind='baseline'", "controller.baseline_gains='high'"]),
+               ("baseline_low", "baseline, low gains", ["controller.kind='baseline'", "controller.baseline_gains='low'"]))
+
+
+def _stiffness(ea: float) -> list:
+    return [f"truth.tether.ea={ea!r}"]
+
+
+def _lag(tau: float) -> list:
+    return ["truth.actuators.enabled=true", f"truth.actuators.rotor_time_constant={tau!r}"]
+
+
+def _wind(w20: float) -> list:
+    sets = ["truth.wind.enabled=true", f"truth.wind.mean=[{w20!r}, 0.0, 0.0]"]
+    if w20 > 0:
+        sigma, L = mil_f_8785c_low_altitude(GUST_HEIGHT, w20)
+        sets += ["truth.wind.turbulence='dryden'", f"truth.wind.sigma={[round(s, 6) for s in sigma]}",
+                 f"truth.wind.length_scale={[round(x, 6) for x in L]}"]
+    return sets
+
+
+#: factor -> (label, unit, values from the nominal outwards, --set items of a value, log axis)
+FACTORS = {
+    "stiffness": ("tether axial stiffness EA", "N", (153650.0, 3e4, 1e4, 3e3, 1e3, 300.0, 100.0), _stiffness, True),
+    "rotor_lag": ("rotor time constant", "s", (0.0, 0.01, 0.02, 0.05, 0.1, 0.2), _lag, False),
+    "wind": ("wind W20 (mean along x, Dryden gusts)", "m/s", (0.0, 1.0, 2.0, 4.0, 6.0, 8.0), _wind, False),
+}
+
+
+class Setting(NamedTuple):
+    factor: str
+    value: float
+    controller: str
+    sets: list
+
+
+def settings(duration: float | None = None) -> list[Setting]:
+    extra = [f"sim.duration={duration!r}"] if duration is not None else []
+    return [Setting(f, v, c, NOMINAL + sets + FACTORS[f][3](v) + extra)
+            for f in FACTORS for v in FACTORS[f][2] for c, _, sets in CONTROLLERS]
+
+
+def _position_error(log: np.ndarray, settle: float) -> float | None:
+    """max |r - r_d| after the settling time, r = l d(phi, delta) in the platform frame."""
+    late = log[:, col("t")] >= settle
+    if not late.any():
+        return None
+
+    def r(l, phi, delta):
+        return np.c_[l * np.cos(delta) * np.cos(phi), -l * np.sin(delta), l * np.cos(delta) * np.sin(phi)]
+
+    L = log[late]
+    got = r(L[:, col("l")], L[:, col("phi")], L[:, col("delta")])
+    want = r(L[:, col("l_d")], L[:, col("phi_d")], L[:, col("delta_d")])
+    return float(np.max(np.linalg.norm(got - want, axis=1)))
+
+
+def evaluate(s: Setting, result, settle: float) -> dict:
+    """One row: the errors after settling, slack, saturation, and whether tracking is lost."""
+    if isinstance(result, Exception):
+        return {"factor": s.factor, "value": s.value, "controller": s.controller, "status": str(result),
+                "position_error": None, "tension_error": None, "slack_time": None, "slack_count": None,
+                "max_snap_load": None, "saturation_events": None, "lost": True, "slack": False}
+    log = result.log
+    late = log[:, col("t")] >= settle
+    pos = _position_error(log, settle)
+    ten = float(np.max(np.abs(log[late, col("f_L")] - log[late, col("f_L_d")]))) if late.any() else None
+    m = result.metrics
+    tether = m.get("tether", {})
+    lost = (result.status != "ok" or pos is None or not math.isfinite(pos) or pos > POSITION_LIMIT
+            or ten is None or ten > TENSION_LIMIT)
+    return {"factor": s.factor, "value": s.value, "controller": s.controller, "status": result.status,
+            "position_error": pos, "tension_error": ten, "slack_time": tether.get("slack_time"),
+            "slack_count": tether.get("slack_count"), "max_snap_load": tether.get("max_snap_load"),
+            "saturation_events": m.get("actuators", {}).get("events"), "lost": bool(lost),
+            "slack": bool(tether.get("slack_count"))}
+
+
+def run_settings(items: list[Setting], progress=None) -> tuple[list[dict], float]:
+    """Every setting on the lane-batched kernels; (rows in the order of `items`, wall time [s])."""
+    from ..sim.batch import run_batch
+
+    t0 = time.perf_counter()
+    configs = [load_config(sets=s.sets) for s in items]
+    settle = float(configs[0]["metrics"]["settle_time"]) if configs else 0.0
+    rows: list = [None] * len(items)
+    for i, res in run_batch(configs):
+        rows[i] = evaluate(items[i], res, settle)
+        if progress is not None:
+            progress(sum(r is not None for r in rows), len(items))
+    return rows, time.perf_counter() - t0
+
+
+def boundaries(rows: list[dict]) -> list[dict]:
+    """Per factor and controller: the first value (from the nominal outwards) where tracking is lost, and
+    where the tether first goes slack (None: not within the scan)."""
+    out = []
+    for f, (label, unit, values, _, _) in FACTORS.items():
+        for c, clabel, _ in CONTROLLERS:
+            mine = {r["value"]: r for r in rows if r["factor"] == f and r["controller"] == c}
+            lost = next((v for v in values if v in mine and mine[v]["lost"]), None)
+            slack = next((v for v in values if v in mine and mine[v]["slack"]), None)
+            out.append({"factor": f, "controller": c, "lost_at": lost, "slack_at": slack,
+                        "nominal_lost": bool(mine.get(values[0], {}).get("lost"))})
+    return out
+
+
+def _fmt(v, spec=".3g") -> str:
+    return "-" if v is None else format(v, spec)
+
+
+def markdown(rows: list[dict], wall: float) -> str:
+    lines = ["# Robustness of the controllers to a truth that differs from their model", "",
+             f"Nominal truth: the paper's task (case a) on the elastic tether (default 2 mm Dyneema), slack allowed. "
+             f"One factor at a time. Tracking lost: position error > {POSITION_LIMIT * 100:g} cm or tension error > "
+             f"{TENSION_LIMIT:g} N after the settling time, or the run stopped. {len(rows)} runs in {wall:.0f} s "
+             "(lane-batched kernels).", "",
+             "## Where each controller loses tracking or goes slack", "",
+             "| factor | controller | tracking lost at | slack at |", "|---|---|---|---|"]
+    labels = {c: l for c, l, _ in CONTROLLERS}
+    for b in boundaries(rows):
+        label, unit = FACTORS[b["factor"]][0], FACTORS[b["factor"]][1]
+        lost = "nominal" if b["nominal_lost"] else ("not in the scan" if b["lost_at"] is None
+                                                   else f"{b['lost_at']:g} {unit}")
+        slack = "not in the scan" if b["slack_at"] is None else f"{b['slack_at']:g} {unit}"
+        lines.append(f"| {label} | {labels[b['controller']]} | {lost} | {slack} |")
+    lines += ["", "## Every run", "",
+              "| factor | value | controller | status | position error [m] | tension error [N] | slack time [s] | "
+              "max snap load [N] | saturation events |", "|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['factor']} | {r['value']:g} | {r['controller']} | {r['status']} | "
+                     f"{_fmt(r['position_error'])} | {_fmt(r['tension_error'])} | {_fmt(r['slack_time'])} | "
+                     f"{_fmt(r['max_snap_load'])} | {_fmt(r['saturation_events'], 'd')} |")
+    return "\n".join(lines) + "\n"
+
+
+def figures(rows: list[dict], out_dir) -> list:
+    """One PNG per factor: position and tension error against the factor, per controller."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    paths = []
+    for f, (label, unit, values, _, logx) in FACTORS.items():
+        fig, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+        for c, clabel, _ in CONTROLLERS:
+            mine = sorted((r for r in rows if r["factor"] == f and r["controller"] == c), key=lambda r: r["value"])
+            x = np.array([r["value"] for r in mine], dtype=float)
+            for ax, key in zip(axes, ("position_error", "tension_error")):
+                y = np.array([np.nan if r[key] is None else r[key] for r in mine], dtype=float)
+                line, = ax.plot(x, y, "o-", label=clabel)
+                slack = np.array([r["slack"] for r in mine])
+                ax.plot(x[slack], y[slack], "s", mfc="none", ms=11, color=line.get_color())
+                stop = np.array([r["status"] != "ok" for r in mine])
+                ax.plot(x[stop], np.where(np.isfinite(y[stop]), y[stop], 1.0), "x", ms=10, color=line.get_color())
+        for ax, lim, name in zip(axes, (POSITION_LIMIT, TENSION_LIMIT), ("position error [m]", "tension error [N]")):
+            ax.axhline(lim, color="k", ls="--", lw=0.8)
+            ax.set_yscale("log")
+            ax.set_ylabel(f"max {name}")
+            ax.grid(True, which="both", alpha=0.3)
+        if logx:
+            axes[1].set_xscale("log")
+        axes[1].set_xlabel(f"{label} [{unit}]")
+        axes[0].legend(fontsize=8)
+        axes[0].set_title(f"{label}: squares = tether went slack, crosses = run stopped; dashed: limits")
+        fig.tight_layout()
+        path = out_dir / f"robustness_{f}.png"
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        paths.append(path)
+    return paths
+
+
+def report_dir(out_dir, version: str = "") -> OutputDir:
+    return OutputDir(out_dir, "robustness", version)
+
+
+def write_report(out_dir, rows: list[dict], wall: float, plots: bool = True, version: str = ""):
+    """robustness.md, robustness.json and the figures into out_dir (atomically)."""
+    data = {"position_limit": POSITION_LIMIT, "tension_limit": TENSION_LIMIT, "wall_time": wall,
+            "factors": {f: {"label": v[0], "unit": v[1], "values": list(v[2])} for f, v in FACTORS.items()},
+            "controllers": [c for c, _, _ in CONTROLLERS], "boundaries": boundaries(rows), "runs": rows}
+    text, md = summary_json(data), markdown(rows, wall)
+    with report_dir(out_dir, version).writing() as tmp:
+        (tmp / "robustness.json").write_text(text, encoding="utf-8")
+        (tmp / "robustness.md").write_text(md, encoding="utf-8")
+        if plots:
+            figures(rows, tmp)
+    return out_dir
