@@ -2,9 +2,12 @@
 
 One factor at a time from a nominal truth (the paper's task, case a, on the elastic tether with the default
 2 mm Dyneema, slack allowed: sim.on_slack = continue): the tether's axial stiffness, the rotor time constant
-(actuators on, with their default limits) and the wind (W20 of MIL-F-8785C: mean wind W20 along x and the
-low-altitude Dryden gusts at h = 3 m for that W20, drag on the vehicle). Each setting runs for our law and
-the hierarchical baseline with high and low gains (controller.kind = baseline). A run loses tracking when,
+(alone: thrust in [0, 40] N, no torque limits, no winch lag) and the wind (W20 of MIL-F-8785C: mean wind W20
+along x and the low-altitude Dryden gusts at h = 3 m for that W20, drag on the vehicle; W20 = 0 is still air,
+which drags the vehicle moving with the platform), with the observer (as designed) and with state feedback
+(the laws' own robustness: the observer's attitude W_R takes the drag in the accelerometer for tension).
+Each setting runs for our law and the hierarchical baseline with high and low gains (controller.kind =
+baseline). A run loses tracking when,
 after metrics.settle_time, the vehicle's position in the platform frame is more than POSITION_LIMIT from
 the desired one or the tension more than TENSION_LIMIT from the desired one, or when it stops; it goes
 slack when the tether's tension is zero at some step. All runs go at once on the lane-batched kernels.
@@ -44,7 +47,9 @@ def _stiffness(ea: float) -> list:
 
 
 def _lag(tau: float) -> list:
-    return ["truth.actuators.enabled=true", f"truth.actuators.rotor_time_constant={tau!r}"]
+    """The rotor lag alone: thrust in [0, 40] N (rotors do not push), no torque limits, no winch lag."""
+    return ["truth.actuators.enabled=true", f"truth.actuators.rotor_time_constant={tau!r}",
+            "truth.actuators.winch_time_constant=0.0", "truth.actuators.torque_max=[1000.0, 1000.0, 1000.0]"]
 
 
 def _wind(w20: float) -> list:
@@ -56,11 +61,16 @@ def _wind(w20: float) -> list:
     return sets
 
 
+def _wind_state(w20: float) -> list:
+    return _wind(w20) + ["sim.feedback='state'"]
+
+
 #: factor -> (label, unit, values from the nominal outwards, --set items of a value, log axis)
 FACTORS = {
     "stiffness": ("tether axial stiffness EA", "N", (153650.0, 3e4, 1e4, 3e3, 1e3, 300.0, 100.0), _stiffness, True),
     "rotor_lag": ("rotor time constant", "s", (0.0, 0.01, 0.02, 0.05, 0.1, 0.2), _lag, False),
     "wind": ("wind W20 (mean along x, Dryden gusts)", "m/s", (0.0, 1.0, 2.0, 4.0, 6.0, 8.0), _wind, False),
+    "wind_state": ("wind W20, state feedback", "m/s", (0.0, 1.0, 2.0, 4.0, 6.0, 8.0), _wind_state, False),
 }
 
 
@@ -200,7 +210,9 @@ def figures(rows: list[dict], out_dir) -> list:
             axes[1].set_xscale("log")
         axes[1].set_xlabel(f"{label} [{unit}]")
         axes[0].legend(fontsize=8)
-        axes[0].set_title(f"{label}: squares = tether went slack, crosses = run stopped; dashed: limits")
+        axes[0].set_title(label)
+        fig.text(0.01, 0.005, "squares: the tether went slack; crosses: the run stopped (at 1 if no error); "
+                 "dashed: the limits", fontsize=7)
         fig.tight_layout()
         path = out_dir / f"robustness_{f}.png"
         fig.savefig(path, dpi=110)
