@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-from . import baseline, batch, decoupling, flatness, layout, observer, step, tether, truth, truths
+from . import baseline, batch, decoupling, flatness, layout, observer, step, tether, truth
 from .codegen import CSE, arithmetic_ops, source_stamp, sx_function, write_c
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -136,9 +136,8 @@ def build_functions() -> dict[str, list[ca.Function]]:
         "truth": [fn["truth"], fn["relative"], fn["truth_air"], tether.segments_function()],
         "baseline": [fn["baseline"]],
         "step": step.build(fn),
-        # the truth models of derivation/truths.py: their steps, their rates alone and the segments' update
-        "truths": (step.build(fn, truths=step.NEW_TRUTHS) + [T(fn).rates_function() for T in step.NEW_TRUTHS]
-                   + [truths.SegmentsTruth(fn).pre_step]),
+        # the truth models of derivation/truths.py: their steps and their rates alone (for the tests)
+        "truths": step.build(fn, truths=step.NEW_TRUTHS) + [T(fn).rates_function() for T in step.NEW_TRUTHS],
     }
 
 

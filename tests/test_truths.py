@@ -261,6 +261,22 @@ def test_energy_is_conserved_without_damping():
     assert np.max(np.abs(drift)) < 1e-6 * scale
 
 
+def _solve2(res, y0):
+    """A root of res (2 -> 2) by Newton with central differences and backtracking on max |res|."""
+    y = np.array(y0, dtype=float)
+    for _ in range(200):
+        r = res(y)
+        if np.abs(r).max() < 1e-14:
+            break
+        Jm = np.column_stack([(res(y + d) - res(y - d)) / 2e-7 for d in np.eye(2) * 1e-7])
+        step = np.linalg.solve(Jm, r)
+        t = 1.0
+        while np.abs(res(y - t * step)).max() >= np.abs(r).max() and t > 1e-6:
+            t /= 2
+        y = y - t * step
+    return y
+
+
 def _discrete_chain(D, dz, l0, ea, mu, g, n):
     """Static equilibrium of n elastic segments with the masses mu l0 / n lumped at the interior nodes, in the
     vertical plane (numpy, by shooting): segment i carries the tension vector (H, V + (i - 1) m g) (each node's
@@ -278,17 +294,7 @@ def _discrete_chain(D, dz, l0, ea, mu, g, n):
         end = nodes(math.exp(y[0]), y[1])[-1]
         return np.array([end[0] - D, end[1] - dz])
 
-    y = np.array([math.log(mu * g * l0), -mu * g * l0 / 2])
-    for _ in range(200):
-        r = res(y)
-        if np.abs(r).max() < 1e-14:
-            break
-        Jm = np.column_stack([(res(y + d) - res(y - d)) / 2e-7 for d in np.eye(2) * 1e-7])
-        step = np.linalg.solve(Jm, r)
-        t = 1.0
-        while np.abs(res(y - t * step)).max() >= np.abs(r).max() and t > 1e-6:
-            t /= 2
-        y = y - t * step
+    y = _solve2(res, [math.log(mu * g * l0), -mu * g * l0 / 2])
     assert np.abs(res(y)).max() < 1e-12
     xz = nodes(math.exp(y[0]), y[1])[:-1]
     return np.c_[xz[:, 0], np.zeros(n - 1), xz[:, 1]]
@@ -307,17 +313,7 @@ def _elastic_catenary(D, dz, l0, ea, w):
         x, z = shape(math.exp(y[0]), y[1], l0)
         return np.array([x - D, z - dz])
 
-    y = np.array([math.log(w * l0), w * l0 / 2])
-    for _ in range(200):
-        r = res(y)
-        if np.abs(r).max() < 1e-14:
-            break
-        Jm = np.column_stack([(res(y + d) - res(y - d)) / 2e-7 for d in np.eye(2) * 1e-7])
-        step = np.linalg.solve(Jm, r)
-        t = 1.0
-        while np.abs(res(y - t * step)).max() >= np.abs(r).max() and t > 1e-6:
-            t /= 2
-        y = y - t * step
+    y = _solve2(res, [math.log(w * l0), w * l0 / 2])
     H, V = math.exp(y[0]), y[1]
     return lambda s: shape(H, V, s)
 
