@@ -93,7 +93,7 @@ def cmd_run(args) -> int:
     summary = {"case": args.case, "status": result.status, "params": result.params,
                "config": cfg, "metrics": result.metrics}
     try:
-        write_results(args.out, result.log, summary, plots=not args.no_plots, extra=result.extra)
+        write_results(args.out, result.log, summary, plots=not args.no_plots, extra=getattr(result, "extra", None))
     except TetheredSimError as exc:
         return fail(exc)
     except OSError as exc:

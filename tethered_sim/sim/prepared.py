@@ -256,7 +256,10 @@ def prepare(cfg: dict) -> Prepared:
 
     x0, c0 = initial_state(cfg, exact[0], nom, tru)
     function = "chunk_" + step_name(cfg)
-    layouts = step_layouts(function)
+    library = cfg["controller"]["library"] if cfg["controller"]["kind"] == "compiled" else None
+    if library:
+        library_function(library, function)      # compiled on first use, here rather than in the loop
+    layouts = library_layouts(library, function) if library else step_layouts(function)
     par = _par_vector(cfg, nom, tru)
     if layouts["x"].size != x0.size:                 # a truth model with states of its own
         truth_models.check_step(cfg, float(np.min(exact[plan, EXO["yd"]][:, YD["l"].start])), PAR.split(par)["params_truth"])
@@ -268,10 +271,6 @@ def prepare(cfg: dict) -> Prepared:
         n_c = int(round(1.0 / (float(sim["control_rate"]) * dt)))
         flags = _step_flags(sensors.rates(cfg["sensors"]), n_pad, float(dt), n_c)
         T_c = n_c * dt
-    library = cfg["controller"]["library"] if cfg["controller"]["kind"] == "compiled" else None
-    if library:
-        library_function(library, function)      # compiled on first use, here rather than in the loop
-        layouts = library_layouts(library, function)
     return Prepared(cfg, dt, n_steps, chunk, function,
                     E_int, E_half, errors, flags, T_c, par, x0, c0,
                     t_int, tru, nom, layouts, library)
