@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-from . import baseline, batch, decoupling, flatness, layout, observer, step, tether, truth
+from . import baseline, batch, decoupling, extensions, flatness, layout, observer, step, step_ext, tether, truth
 from .codegen import CSE, arithmetic_ops, source_stamp, sx_function, write_c
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -122,6 +122,7 @@ def building_blocks() -> dict[str, ca.Function]:
     fn["control"] = control_function(fn["control_parts"])
     fn["observer_rhs"] = observer_function(fn["model"])
     fn["baseline"] = baseline.baseline_function()
+    fn["faithful_baseline"] = baseline.faithful_function()
     return fn
 
 
@@ -134,8 +135,10 @@ def build_functions() -> dict[str, list[ca.Function]]:
         "flatness": [fn["flatness"]],
         "observer": [fn["attitude"], fn["observer_rhs"]],
         "truth": [fn["truth"], fn["relative"], fn["truth_air"], tether.segments_function()],
-        "baseline": [fn["baseline"]],
+        "baseline": [fn["baseline"], fn["faithful_baseline"]],
         "step": step.build(fn),
+        "extensions": extensions.functions(),
+        "step_ext": step_ext.build(fn),     # the opt-in controller variants (generated/step.c is the paper's)
         # the truth models of derivation/truths.py: their steps and their rates alone (for the tests)
         "truths": step.build(fn, truths=step.NEW_TRUTHS) + [T(fn).rates_function() for T in step.NEW_TRUTHS],
     }
@@ -145,7 +148,8 @@ def layouts_of(f: ca.Function) -> dict:
     """{input/output name: layout name} of a generated function, each checked against its size.
 
     A step (or chunk: CHUNK steps stacked) has the layouts step.STEP_LAYOUTS recorded for it; any other function's
-    input or output named like a layout holds a vector of that layout."""
+    input or output named like a layout holds a vector of that layout (for the parts of a step: the
+    controller's layout of that name, step.PART_LAYOUTS)."""
     by_name = {l.name: l for l in layout.LAYOUTS}
     per_step = f.name().startswith(("step_", "chunk_"))
     chunk = f.name().startswith("chunk_")
@@ -154,10 +158,8 @@ def layouts_of(f: ca.Function) -> dict:
             ([f.name_in(i) for i in range(f.n_in())], [f.nnz_in(i) for i in range(f.n_in())], ("x", "c")),
             ([f.name_out(i) for i in range(f.n_out())], [f.nnz_out(i) for i in range(f.n_out())], ())):
         for name, size in zip(names, sizes):
-            if per_step:
-                lay = step.STEP_LAYOUTS[f.name()].get(name)
-            else:
-                lay = step.PART_LAYOUTS.get(f.name(), {}).get(name, by_name.get(name))
+            lay = (step.STEP_LAYOUTS[f.name()] if per_step
+                   else {**by_name, **step.PART_LAYOUTS.get(f.name(), {})}).get(name)
             if lay is None:
                 continue
             rows = step.CHUNK if chunk and name not in carried else 1   # a chunk carries x, c, stacks the rest

@@ -11,8 +11,8 @@ from __future__ import annotations
 
 __all__ = [
     "TetheredSimError", "InputError", "ConfigError", "PlatformConfigError", "TrajectoryConfigError",
-    "SweepError", "OutDirError", "PlanError", "VerdictsError", "SingularityError", "NonFiniteError", "ExportError",
-    "BuildError", "ControllerError", "one_line",
+    "SweepError", "OutDirError", "AnimationError", "PlanError", "VerdictsError", "SingularityError", "NonFiniteError",
+    "ExportError", "BuildError", "ControllerError", "one_line",
 ]
 
 
@@ -63,6 +63,11 @@ class VerdictsError(InputError):
 
 class OutDirError(InputError):
     """The output directory cannot be (re)placed: it holds files this tool did not write."""
+
+
+class AnimationError(InputError):
+    """An animation cannot be written: no run log, an unknown format, a missing writer (Pillow, ffmpeg),
+    an existing output file (without force) or a directory in its place."""
 
 
 class PlanError(InputError):

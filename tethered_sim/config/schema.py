@@ -9,10 +9,19 @@ import fnmatch
 import math
 import re
 
+import numpy as np
+
 from ..errors import ConfigError
+from ..layout import LOG_COLUMNS
 from .defaults import DELEGATED, default_config, delegate, unknown_key_message
 
-__all__ = ["ENUMS", "describe", "validate"]
+__all__ = ["ENUMS", "EXTENSIONS", "LOG_WIDTH", "MAX_LOG_BYTES", "describe", "log_rows", "validate"]
+
+# The log of one run (LOG_COLUMNS float64 columns, one row every sim.log_every steps) is held in memory and
+# written as CSV (about 2.4 times as many bytes): a run whose log would exceed MAX_LOG_BYTES is refused
+# before it starts.
+LOG_WIDTH = len(LOG_COLUMNS)
+MAX_LOG_BYTES = 256 * 2**20
 
 _TYPE_NAMES = {bool: "boolean", int: "integer", float: "number", str: "string", list: "list", dict: "table"}
 
@@ -83,7 +92,8 @@ def _check_delegated(section: str, value, factory) -> None:
     if not isinstance(value, dict):
         raise ConfigError(f"{section}: expected a table, got {describe(value)}")
     try:
-        factory(copy.deepcopy(value))
+        with np.errstate(all="ignore"):       # the checks sample the motion; non-finite values are refused
+            factory(copy.deepcopy(value))
     except (ValueError, TypeError) as exc:
         msg = " ".join(str(exc).split()) or type(exc).__name__
         if not msg.startswith(section + ".") and not msg.startswith(section + ":"):
@@ -96,19 +106,25 @@ _POSITIVE = (
     "truth.tether.ea", "truth.tether.mass_per_length", "truth.tether.diameter", "truth.actuators.thrust_max",
     "truth.actuators.torque_max", "truth.actuators.winch_torque_max", "truth.actuators.drum_friction_speed",
     "truth.wind.length_scale", "truth.wind.air_density",
-    "observer.epsilon", "sim.duration", "sim.dt", "sim.control_rate", "sensors.*.rate",
+    "observer.epsilon", "observer.winch_observer_bandwidth", "observer.mass_rate",
+    "observer.torque_observer_bandwidth", "observer.platform_observer_bandwidth", "controller.faithful_bandwidth",
+    "sim.duration", "sim.dt", "sim.control_rate", "sensors.*.rate",
     "limits.thrust_max", "limits.winch_torque_max", "metrics.observer_tolerance",
 )
-_NON_NEGATIVE = ("sensors.*.noise_std", "sensors.platform.*_noise_std", "sim.log_every", "sim.seed", "metrics.settle_time",
+_NON_NEGATIVE = ("sensors.*.noise_std", "sensors.platform.*_noise_std", "sensors.platform_imu.*_noise_std", "sim.log_every", "sim.seed", "metrics.settle_time",
                  "observer.attitude_filter_gain", "truth.tether.damping", "truth.tether.drag_coefficient",
                  "truth.actuators.*_time_constant", "truth.actuators.thrust_min", "truth.actuators.drum_coulomb",
                  "truth.actuators.drum_viscous", "truth.wind.sigma", "truth.wind.drag_*")
 _NEGATIVE_POLES = ("controller.poles_q", "controller.poles_fpsi", "controller.integral_pole", "observer.roots")
+#: The switches of the extensions beyond the paper (issue 13): any of them on runs the extended law's step.
+EXTENSIONS = ("controller.mass_estimate", "controller.cartesian_integral", "controller.torque_observer",
+              "controller.platform_imu")
 ENUMS = {
     "sim.mode": ("continuous", "sampled"),
     "sim.feedback": ("observer", "state"),
     "sim.on_slack": ("stop", "continue"),
-    "controller.kind": ("decoupling", "baseline", "python", "compiled"),
+    "controller.kind": ("decoupling", "baseline", "faithful_baseline", "python", "compiled"),
+    "observer.tension_source": ("winch", "load_cell"),
     "controller.baseline_gains": ("high", "low"),
     "truth.tether.kind": ("rigid", "elastic", "segments"),
     "truth.wind.turbulence": ("none", "dryden"),
@@ -154,6 +170,11 @@ def _check_rules(cfg: dict) -> None:
     if kind == "compiled" and not flat["controller.library"]:
         raise ConfigError('controller.library: controller.kind = "compiled" needs the directory of a generated '
                           'controller (python -m derivation.user_controller LAW.py --out DIR)')
+    if flat["controller.kind"] != "decoupling":
+        for key in EXTENSIONS:
+            if flat[key]:
+                raise ConfigError(f"{key}: the extensions apply to the paper's law (controller.kind = "
+                                  f"\"decoupling\"), got controller.kind = {flat['controller.kind']!r}")
     nd = flat["controller.platform_derivatives"]
     if not 0 <= nd <= 3:
         raise ConfigError(f"controller.platform_derivatives: must be 0, 1, 2 or 3, got {nd!r}")
@@ -183,6 +204,11 @@ def _check_truth_rules(flat: dict) -> None:
     if models and flat["controller.kind"] not in ("decoupling", "baseline"):
         raise ConfigError(f"controller.kind: the truth models ([truth.tether] kind other than rigid, [truth.actuators], "
                           f"[truth.wind]) run with decoupling or baseline, got {flat['controller.kind']!r}")
+    for key in EXTENSIONS:
+        if models and flat[key]:
+            raise ConfigError(f"{key}: the extensions run on the rigid truth; the truth models ([truth.tether] kind "
+                              "other than rigid, [truth.actuators], [truth.wind]) run with the paper's law and the "
+                              "baseline")
     dt = flat["sim.dt"]
     for key in ("truth.actuators.rotor_time_constant", "truth.actuators.winch_time_constant"):
         tau = flat[key]
@@ -196,6 +222,70 @@ def _check_truth_rules(flat: dict) -> None:
         if math.hypot(mean[0], mean[1]) <= 0:
             raise ConfigError("truth.wind.mean: Dryden turbulence is carried by the mean wind: it needs a horizontal "
                               f"mean wind, got {mean!r}")
+
+
+def log_rows(sim: dict) -> tuple[int, int]:
+    """(steps, logged rows at most) of a validated [sim] table (log_every 0: about 100 Hz)."""
+    steps = int(round(sim["duration"] / sim["dt"]))
+    every = int(sim["log_every"]) or max(1, int(round(0.01 / sim["dt"])))
+    return steps, steps // every + 1
+
+
+def _check_log_size(flat: dict) -> None:
+    dt, duration, every = flat["sim.dt"], flat["sim.duration"], flat["sim.log_every"]
+    steps = duration / dt
+    if not math.isfinite(steps) or steps > 2**62:
+        raise ConfigError(f"sim.duration: {duration!r} s is {steps:.3g} steps of sim.dt = {dt!r} s; "
+                          "too many to count")
+    steps, rows = log_rows({"duration": duration, "dt": dt, "log_every": every})
+    if every > max(steps, 1):
+        raise ConfigError(f"sim.log_every: {every} is more than the run's {steps} steps "
+                          "(sim.duration / sim.dt); log at least the first and one more row")
+    size = rows * LOG_WIDTH * 8
+    if size > MAX_LOG_BYTES:
+        need = -(-steps * LOG_WIDTH * 8 // MAX_LOG_BYTES)
+        raise ConfigError(f"sim.log_every: the log would hold {rows} rows x {LOG_WIDTH} columns = "
+                          f"{size / 2**20:.0f} MiB, above the limit of {MAX_LOG_BYTES // 2**20} MiB; "
+                          f"log fewer rows with --log-every {need} (sim.log_every) or more")
+
+
+def _derived(fn) -> np.ndarray:
+    """A derived quantity in floating point (inf where it overflows or divides by zero)."""
+    try:
+        with np.errstate(all="ignore"):
+            return np.atleast_1d(np.asarray(fn(), dtype=float))
+    except (OverflowError, ZeroDivisionError):
+        return np.array([math.inf])
+
+
+def _check_derived(cfg: dict) -> None:
+    """Quantities the simulation computes from the configuration, finite and positive where they must
+    be: a huge or tiny value passes its own range check but overflows (or underflows to 0) here."""
+    from ..physics.control import Gains
+    from ..physics.observer import hgo_gains
+
+    v, w, t, o, c = cfg["vehicle"], cfg["winch"], cfg["truth"], cfg["observer"], cfg["controller"]
+    checks = [
+        ("truth.m_R_scale", "vehicle.m_R * truth.m_R_scale", lambda: v["m_R"] * t["m_R_scale"], True),
+        ("truth.J_R_scale", "vehicle.J_R * truth.J_R_scale", lambda: [j * t["J_R_scale"] for j in v["J_R"]], True),
+        ("truth.r_W_scale", "winch.r_W * truth.r_W_scale", lambda: w["r_W"] * t["r_W_scale"], True),
+        ("truth.J_W_scale", "winch.J_W * truth.J_W_scale", lambda: w["J_W"] * t["J_W_scale"], True),
+        ("winch.r_W", "J_W / r_W^2 (the winch inertia seen by the link)", lambda: w["J_W"] / w["r_W"] ** 2, True),
+        ("truth.r_W_scale", "the true J_W / r_W^2",
+         lambda: (w["J_W"] * t["J_W_scale"]) / (w["r_W"] * t["r_W_scale"]) ** 2, True),
+        ("truth.r_W_scale", "the drum-radius ratio 1 / truth.r_W_scale", lambda: 1.0 / t["r_W_scale"], True),
+        ("observer.epsilon", "an observer gain (alpha_1 / epsilon, alpha_2 / epsilon^2)",
+         lambda: hgo_gains(o["roots"], o["epsilon"]), True),
+        ("controller.poles_q", "a controller gain from the poles",
+         lambda: Gains(tuple(c["poles_q"]), tuple(c["poles_fpsi"]), bool(c["integral"]),
+                       float(c["integral_pole"])).vector(), False),
+    ]
+    for key, what, fn, positive in checks:
+        values = _derived(fn)
+        bad = ~np.isfinite(values) | ((values <= 0) if positive else False)
+        if bad.any():
+            raise ConfigError(f"{key}: out of range: {what} is {float(values[bad][0])!r} "
+                              f"({'finite and > 0' if positive else 'finite'} needed)")
 
 
 def _floats_like(value, default):
@@ -228,4 +318,6 @@ def validate(cfg: dict) -> dict:
         else:
             out[section] = _check_table(cfg[section], dflt, section)
     _check_rules(out)
+    _check_log_size(_flat(out["sim"], "sim."))
+    _check_derived(out)
     return out

@@ -18,11 +18,13 @@ __all__ = ["ControllerInput", "Prepared", "SimResult", "clear_caches", "finish",
            "step_name"]
 
 
-def run_simulation(cfg: dict, case: str = "a", progress=None, controller=None) -> SimResult:
+def run_simulation(cfg: dict, case: str = "a", progress=None, controller=None, platform=None,
+                   trajectory=None) -> SimResult:
     """Run the closed loop for a validated config (tethered_sim.config.load_config).
 
     With controller.kind = "python", `controller` is the Python controller (tethered_sim.sim.external);
-    None loads the one controller.python names."""
+    None loads the one controller.python names. ``platform`` and ``trajectory`` objects replace the
+    configured ones (see :func:`prepare`)."""
     wall0 = time.perf_counter()
     python = cfg["controller"]["kind"] == "python"
     if controller is not None and not python:
@@ -32,7 +34,7 @@ def run_simulation(cfg: dict, case: str = "a", progress=None, controller=None) -
             raise ConfigError('controller.python: controller.kind = "python" needs FILE.py:NAME (or pass '
                               'controller= to tethered_sim.simulate)')
         controller = load_controller(cfg["controller"]["python"], cfg)
-    p = prepare(cfg)
+    p = prepare(cfg, platform, trajectory)
     t_loop = time.perf_counter()
     logs, codes, diags, stop_code, stop_step = (loop_external(p, controller, progress) if python
                                                 else loop(p, progress))

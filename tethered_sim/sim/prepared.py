@@ -24,6 +24,7 @@ from ..world import sensors
 from ..world.memo import SampleMemo
 from ..world.platform import make_platform
 from ..world.trajectory import make_trajectory
+from . import extensions
 from . import truth as truth_models
 from .compiled import library_function, library_layouts
 
@@ -121,6 +122,8 @@ def check_plan(yd: np.ndarray, plat: np.ndarray, t: np.ndarray, params: Params, 
 
 def _gain_vector(cfg) -> np.ndarray:
     """The gains of the configured controller: the law's from poles, or a baseline preset."""
+    if cfg["controller"]["kind"] == "faithful_baseline":
+        return extensions.faithful_gains_of(cfg).vector()
     if cfg["controller"]["kind"] != "decoupling":      # the baseline's (a user's law reads none)
         from ..physics.baseline import HIGH_GAINS, LOW_GAINS
         return (HIGH_GAINS if cfg["controller"]["baseline_gains"] == "high" else LOW_GAINS).vector()
@@ -202,18 +205,27 @@ def chunk_size() -> int:
 
 
 # controller.kind -> suffix of its generated step functions (derivation/step.py CONTROLLERS)
-_CONTROLLER_STEPS = {"decoupling": "", "baseline": "_baseline", "python": "_external", "compiled": "_user"}
+_CONTROLLER_STEPS = {"decoupling": "", "baseline": "_baseline", "faithful_baseline": "_faithful", "python": "_external",
+                     "compiled": "_user"}
 
 
 def step_name(cfg: dict) -> str:
-    """The generated step a config runs: continuous | sampled, the controller's suffix (_baseline, _external
-    for a Python controller, _user for a compiled one) and the truth model's ([truth.*]: sim.truth.truth_suffix)."""
+    """The generated step a config runs: continuous | sampled, the controller's suffix (_baseline, _faithful,
+    _external for a Python controller, _user for a compiled one), _ext when an extension beyond the paper is on
+    (tethered_sim.sim.extensions: the extended law's step) and the truth model's ([truth.*]: sim.truth.truth_suffix;
+    the schema allows truth models with the law and the baseline only)."""
     return (("sampled" if cfg["sim"]["mode"] == "sampled" else "continuous")
-            + _CONTROLLER_STEPS[cfg["controller"]["kind"]] + truth_models.truth_suffix(cfg))
+            + _CONTROLLER_STEPS[cfg["controller"]["kind"]] + ("_ext" if extensions.enabled(cfg) else "")
+            + truth_models.truth_suffix(cfg))
 
 
-def prepare(cfg: dict) -> Prepared:
-    """Sample platform and plan, check the plan with the flat map, build the initial state."""
+@np.errstate(all="ignore")     # non-finite samples are caught by the plan check and the step's flags
+def prepare(cfg: dict, platform=None, trajectory=None) -> Prepared:
+    """Sample platform and plan, check the plan with the flat map, build the initial state.
+
+    ``platform`` / ``trajectory``: objects used instead of the configured ones (``sample(t)`` and
+    ``sample(t, platform_sample)``, see tethered_sim.world.desired); their samples are not memoized.
+    """
     sim = cfg["sim"]
     dt = float(sim["dt"])
     n_steps = int(round(float(sim["duration"]) / dt))
@@ -222,8 +234,9 @@ def prepare(cfg: dict) -> Prepared:
     chunk = chunk_size()
     n_pad = -(-n_steps // chunk) * chunk
     nom, tru = nominal_params(cfg), truth_params(cfg)
-    platform = make_platform(cfg["platform"])
-    trajectory = make_trajectory(cfg["trajectory"])
+    given = platform is not None or trajectory is not None
+    platform = make_platform(cfg["platform"]) if platform is None else platform
+    trajectory = make_trajectory(cfg["trajectory"]) if trajectory is None else trajectory
 
     t_int = np.arange(n_pad + 1) * dt
     known = int(cfg["controller"]["platform_derivatives"])
@@ -231,7 +244,7 @@ def prepare(cfg: dict) -> Prepared:
     # times): both blocks are contiguous slices of it, as the fast call path needs
     t_all = np.concatenate([t_int, (np.arange(n_pad) + 0.5) * dt])
     key = None
-    if platform.memo_key() is not None and trajectory.memo_key() is not None:
+    if not given and platform.memo_key() is not None and trajectory.memo_key() is not None:
         key = (platform.memo_key(), trajectory.memo_key())
     E_all = _EXO_MEMO.get(key, t_all)
     if E_all is None:                 # a sweep samples the same motion and plan run after run
@@ -255,22 +268,24 @@ def prepare(cfg: dict) -> Prepared:
         _PLAN_CHECKED.put(plan_key, t_int[plan], True)
 
     x0, c0 = initial_state(cfg, exact[0], nom, tru)
-    function = "chunk_" + step_name(cfg)
-    library = cfg["controller"]["library"] if cfg["controller"]["kind"] == "compiled" else None
-    if library:
-        library_function(library, function)      # compiled on first use, here rather than in the loop
-    layouts = library_layouts(library, function) if library else step_layouts(function)
-    par = _par_vector(cfg, nom, tru)
-    if layouts["x"].size != x0.size:                 # a truth model with states of its own
-        truth_models.check_step(cfg, float(np.min(exact[plan, EXO["yd"]][:, YD["l"].start])), PAR.split(par)["params_truth"])
-        u0 = truth_models.initial_input(C.split(c0)["u_hold"], nom.r_W / tru.r_W)
-        x0 = truth_models.extend_state(cfg, layouts["x"], x0, u0, measured[0], PAR.split(par))
     errors, _ = sensors.perturbations(cfg["sensors"], n_pad, dt, sim["seed"])
     flags, T_c = None, dt
     if sim["mode"] == "sampled":
         n_c = int(round(1.0 / (float(sim["control_rate"]) * dt)))
         flags = _step_flags(sensors.rates(cfg["sensors"]), n_pad, float(dt), n_c)
         T_c = n_c * dt
+    function = "chunk_" + step_name(cfg)
+    par = _par_vector(cfg, nom, tru)
+    if extensions.enabled(cfg):                    # the extended law's vectors: the paper's, blocks appended
+        par, c0, errors, flags = extensions.append_blocks(cfg, par, c0, x0, exact[0], errors, flags, n_pad, dt, nom)
+    library = cfg["controller"]["library"] if cfg["controller"]["kind"] == "compiled" else None
+    if library:
+        library_function(library, function)      # compiled on first use, here rather than in the loop
+    layouts = library_layouts(library, function) if library else step_layouts(function)
+    if layouts["x"].size != x0.size:                 # a truth model with states of its own
+        truth_models.check_step(cfg, float(np.min(exact[plan, EXO["yd"]][:, YD["l"].start])), PAR.split(par)["params_truth"])
+        u0 = truth_models.initial_input(C.split(c0)["u_hold"], nom.r_W / tru.r_W)
+        x0 = truth_models.extend_state(cfg, layouts["x"], x0, u0, measured[0], PAR.split(par))
     return Prepared(cfg, dt, n_steps, chunk, function,
                     E_int, E_half, errors, flags, T_c, par, x0, c0,
                     t_int, tru, nom, layouts, library)

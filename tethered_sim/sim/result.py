@@ -6,10 +6,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..errors import NonFiniteError
 from .log import assemble_log
 from .metrics import metrics as compute_metrics
-from ..layout import CODES, DIAG, LOG
+from ..layout import CODES, DIAG
 from . import truth as truth_models
+from .extensions import extension_log
 from .prepared import Prepared
 
 __all__ = ["SimResult", "finish", "status_text"]
@@ -23,6 +25,7 @@ class SimResult:
     metrics: dict
     wall_time: float
     stopped_at: float | None = None
+    extension: dict | None = None    # the extended law's estimator states at the log rows (tethered_sim.sim.extensions)
     extra: dict = field(default_factory=dict)   # the truth models' log columns {name: (rows,)}, after LOG_COLUMNS
 
 
@@ -41,6 +44,7 @@ def status_text(code: int, diag: np.ndarray, t: float) -> str:
     return "; ".join(parts) + f" at t = {t:.3f} s"
 
 
+@np.errstate(all="ignore")     # metrics of a diverging run: inf is a value, not a warning
 def finish(p: Prepared, logs, stop_diag, stop_code: int, stop_step: int, wall0: float, loop_time: float) -> SimResult:
     """The result of a run from the loop's step logs and, if it stopped, the diagnostics of its stop
     step (also used by tethered_sim.batch)."""
@@ -49,9 +53,12 @@ def finish(p: Prepared, logs, stop_diag, stop_code: int, stop_step: int, wall0: 
     last = stop_step + 1 if stop_code and np.isfinite(logs[stop_step]).all() else stop_step
     log_every = int(cfg["sim"]["log_every"]) or max(1, int(round(0.01 / p.dt)))
     rows = np.arange(0, last, log_every)
-    log = assemble_log(p.t[rows], logs[rows][:, :LOG.size], p.E_int[rows])     # the truth's own blocks follow LOG's
     extra = truth_models.extra_log(cfg, p.layouts["log"], logs[rows])
     status = "ok" if not stop_code else status_text(stop_code, stop_diag, p.t[stop_step])
+    if rows.size == 0:                 # the very first step failed: nothing finite to log
+        raise NonFiniteError(f"{status}: the first step gives no finite state to log "
+                             "(a configured value is out of the range the model can take)")
+    log = assemble_log(p.t[rows], logs[rows], p.E_int[rows])
     m = compute_metrics(log, settle_time=cfg["metrics"]["settle_time"],
                         observer_tolerance=cfg["metrics"]["observer_tolerance"])
     wall = time.perf_counter() - wall0
@@ -62,6 +69,7 @@ def finish(p: Prepared, logs, stop_diag, stop_code: int, stop_step: int, wall0: 
     params = {"m_R": tru.m_R, "J_R": list(tru.J_R), "r_W": tru.r_W, "J_W": tru.J_W, "g": tru.g,
               "link_offset": list(cfg["vehicle"]["link_offset"])}
     return SimResult(log, status, params, m, wall,
-                     stopped_at=None if not stop_code else float(p.t[stop_step]), extra=extra)
+                     stopped_at=None if not stop_code else float(p.t[stop_step]),
+                     extension=extension_log(logs[rows], p.layouts["log"]), extra=extra)
 
 
