@@ -473,9 +473,9 @@ def bench_sweep() -> dict:
 #: (key, label, --set items): the truth models of issue 14 on the 60 s task, continuous mode
 TRUTH_MODELS = (
     ("rigid", "rigid link (today's truth)", []),
-    ("rigidx", "rigid + actuators (lag, limits) + wind (Dryden) + drag", [
+    ("rigidx", "rigid + actuators + wind (Dryden) + drag, state feedback", [
         "truth.actuators.enabled=true", "truth.wind.enabled=true", "truth.wind.mean=[2.0, 0.0, 0.0]",
-        "truth.wind.turbulence='dryden'", "truth.wind.sigma=[0.2, 0.2, 0.1]"]),
+        "truth.wind.turbulence='dryden'", "truth.wind.sigma=[0.2, 0.2, 0.1]", "sim.feedback='state'"]),
     ("elastic", "elastic tether (RK4 at sim.dt, no sub-steps)", ["truth.tether.kind='elastic'"]),
     ("segments", "segments (implicit Euler, 2 Newton iterations per step)", ["truth.tether.kind='segments'"]),
 )
@@ -500,6 +500,9 @@ def bench_truths() -> dict:
     for key, label, _ in TRUTH_MODELS:
         p = preps[key]
         step = p.function.replace("chunk_", "step_")
+        stop = sim.loop(p)[3]
+        if stop:
+            raise RuntimeError(f"truth model {key}: the task stopped (code {stop}); its loop time would mean nothing")
         out[key] = {"label": label, "function": p.function, "step_ops": ops.get(step), "loop_s": summary(t[key]),
                     "prepare_s": summary(ts[key]),
                     "over_rigid": statistics.median(t[key]) / statistics.median(t["rigid"]),
