@@ -489,3 +489,15 @@ def test_a_tether_too_stiff_for_the_step_is_refused():
         prepare(load_config(sets=["truth.tether.kind='elastic'", "truth.tether.ea=1e7"]))
     prepare(load_config(sets=["truth.tether.kind='elastic'", "truth.tether.ea=1e7", "sim.dt=0.0001",
                               "sim.duration=0.1"]))
+
+
+@pytest.mark.parametrize("kind", ["elastic", "segments"])
+def test_sampled_mode_runs_the_truth_models(kind):
+    """Sampled mode at 1 kHz (controller output held over each step) stays within 1 mm and 1 mN of the
+    continuous run on the same truth (as on the rigid one, tests/test_sim.py)."""
+    sets = ["sim.duration=5", "sim.on_slack='continue'", f"truth.tether.kind='{kind}'"]
+    c = run_simulation(load_config(sets=sets))
+    s = run_simulation(load_config(sets=sets + ["sim.mode='sampled'"]))
+    assert c.status == s.status == "ok"
+    assert np.max(np.abs(c.log[:, col("l")] - s.log[:, col("l")])) < 1e-3
+    assert np.max(np.abs(c.log[:, col("f_L")] - s.log[:, col("f_L")])) < 1e-3

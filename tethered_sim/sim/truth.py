@@ -91,7 +91,8 @@ def extend_state(cfg: dict, lay, x: np.ndarray, u0: np.ndarray, exo0: np.ndarray
     true drum). The actuators start at the saturated u0; the elastic tether at the static stretch of the
     tension the rigid truth has in that state (e_dot = 0); the lumped masses evenly on the chord (every
     segment at that stretch: the tether then sags under its weight within the first steps, ~0.2 mm for
-    the defaults); the held values zero (the step's tether update sets them)."""
+    the defaults); the held values those of that state (the step's tether update sets them at every step;
+    in sampled mode the controller's first update reads them)."""
     if lay.name == X.name:
         return x
     e = EXO.split(exo0)
@@ -121,7 +122,9 @@ def extend_state(cfg: dict, lay, x: np.ndarray, u0: np.ndarray, exo0: np.ndarray
             nodes = e["p_C"] + s[:, None] * r[None, :]     # on the chord: every segment at the same stretch
             vel = e["p_C_dot"] + s[:, None] * r_dot[None, :]
             blocks.update(r_nodes=nodes.ravel(), v_nodes=vel.ravel())
-            blocks.update({k: np.zeros(lay[k].stop - lay[k].start) for k in lay.names() if k.startswith("held_")})
+            f0 = max(f_L0, 0.0)                      # what the sensors of the first step see (sampled mode)
+            blocks.update(held_F_A=-f0 * r / L, held_f_W=[f0], held_f_L_vehicle=[f0], held_sag=[0.0],
+                          held_r_rate=vel.ravel(), held_v_rate=np.zeros(vel.size))
         l0 = L / (1 + max(f_L0, 0.0) / ea)
         blocks.update(l0=[l0], l0_dot=[L_dot * l0 / L])
     return lay.pack(**blocks)
