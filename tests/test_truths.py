@@ -501,3 +501,19 @@ def test_sampled_mode_runs_the_truth_models(kind):
     assert c.status == s.status == "ok"
     assert np.max(np.abs(c.log[:, col("l")] - s.log[:, col("l")])) < 1e-3
     assert np.max(np.abs(c.log[:, col("f_L")] - s.log[:, col("f_L")])) < 1e-3
+
+
+def test_log_csv_has_the_truth_columns_only_when_on(tmp_path):
+    import tethered_sim as ts
+
+    on = ts.simulate(load_config(sets=["sim.duration=0.5", "truth.tether.kind='elastic'",
+                                       "truth.actuators.enabled=true", "sim.on_slack='continue'"]))
+    on.save(tmp_path / "on", plots=False)
+    head = (tmp_path / "on" / "log.csv").read_text().splitlines()[0].split(",")
+    assert head[-7:] == ["f_R_applied", "tau_x_applied", "tau_y_applied", "tau_z_applied", "tau_W_bar_applied",
+                         "l0", "l0_dot"]
+    off = ts.simulate(load_config(sets=["sim.duration=0.5"]))
+    off.save(tmp_path / "off", plots=False)
+    from tethered_sim.layout import LOG_COLUMNS
+
+    assert (tmp_path / "off" / "log.csv").read_text().splitlines()[0].split(",") == list(LOG_COLUMNS)
