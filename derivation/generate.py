@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-from . import baseline, batch, decoupling, extensions, flatness, layout, observer, step, step_ext, tether, truth
+from . import baseline, batch, decoupling, exo, extensions, flatness, layout, observer, step, step_ext, tether, truth
 from .codegen import CSE, arithmetic_ops, source_stamp, sx_function, write_c
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -139,6 +139,7 @@ def build_functions() -> dict[str, list[ca.Function]]:
         "step": step.build(fn),
         "extensions": extensions.functions(),
         "step_ext": step_ext.build(fn),     # the opt-in controller variants (generated/step.c is the paper's)
+        "exo": exo.build(),                 # the exogenous inputs in closed form (derivation/exo.py)
         # the truth models of derivation/truths.py: their steps and their rates alone (for the tests)
         "truths": step.build(fn, truths=step.NEW_TRUTHS) + [T(fn).rates_function() for T in step.NEW_TRUTHS],
     }
@@ -169,9 +170,24 @@ def layouts_of(f: ca.Function) -> dict:
     return out
 
 
+def _exo_reads(f: ca.Function) -> dict:
+    """{exo input: [exo blocks some output depends on]} of an SX step function (structurally: a block not
+    listed is never read, e.g. a sampled step reads only p_C, p_C_dot, p_C_ddot at mid-steps)."""
+    out = {}
+    for i in range(f.n_in()):
+        if step.STEP_LAYOUTS[f.name()].get(f.name_in(i)) is not layout.EXO:
+            continue
+        cols = set()
+        for o in range(f.n_out()):
+            cols.update(f.sparsity_jac(i, o).get_col())
+        out[f.name_in(i)] = [b for b, sl in layout.EXO.slices().items() if cols & set(range(sl.start, sl.stop))]
+    return out
+
+
 def manifest(groups: dict[str, list[ca.Function]], stamp: str) -> dict:
     """The manifest of generated files: every function's signature, layouts and op count, the layouts."""
     funcs = {}
+    steps = {f.name(): f for g in ("step", "step_ext", "truths") for f in groups[g] if f.name().startswith("step_")}
     for module, fs in groups.items():
         for f in fs:
             funcs[f.name()] = {
@@ -181,6 +197,10 @@ def manifest(groups: dict[str, list[ca.Function]], stamp: str) -> dict:
                 "layouts": layouts_of(f),
                 "arithmetic_ops": arithmetic_ops(f),
             }
+            if f.name().startswith(("step_", "chunk_")):        # a chunk reads what its step reads
+                funcs[f.name()]["reads"] = _exo_reads(steps["step_" + f.name().split("_", 1)[1]])
+            if module == "exo":
+                funcs[f.name()]["kernel"] = "tethered_exo_" + f.name()
     return {"stamp": stamp, "functions": funcs, **layout.manifest_entry(),
             "constants": {"chunk": step.CHUNK, "lanes": batch.LANES,
                                                                "n_segments": layout.N_SEGMENTS}}
@@ -198,6 +218,7 @@ def main(argv: list[str] | None = None) -> int:
     # of the truth models' only those in their batch_modes)
     batch.write(out, [f for g in ("step", "truths") for f in groups[g]
                       if f.name() in step.BATCHED and step.External.name not in f.name()], stamp)
+    batch.write_maps(out, groups["exo"], {f.name(): exo.kernel_columns(f) for f in groups["exo"]}, stamp)
     man = manifest(groups, stamp)
     (out / "manifest.json").write_text(json.dumps(man, indent=2, sort_keys=True) + "\n")
     for name, info in sorted(man["functions"].items()):

@@ -42,7 +42,7 @@ def test_rigid_truth_with_inert_actuators_and_air_is_todays_arithmetic(mode):
     """The rigidx step (actuators, friction, drag) with every term inert gives today's log bit for bit: its
     extra terms are exact zeros and pass-throughs."""
     cfg = load_config(sets=["sim.duration=2", f"sim.mode='{mode}'"])
-    base = loop(prepare(cfg))[0]
+    base = loop(prepare(cfg)).logs
     p = prepare(cfg)
     p.function = p.function + "_rigidx"
     p.layouts = {k: layout(v) for k, v in manifest()["functions"][p.function]["layouts"].items()}
@@ -50,7 +50,7 @@ def test_rigid_truth_with_inert_actuators_and_air_is_todays_arithmetic(mode):
     assert A["rotor_tau"][0] == 0 and math.isinf(A["thrust_max"][0])      # inert: what par_blocks gives when off
     x = p.layouts["x"]
     p.x0 = x.pack(**{**layout("x").split(p.x0), "act_f_R": 0.0, "act_tau_R": [0.0] * 3, "act_tau_W_bar": 0.0})
-    logs = loop(p)[0]
+    logs = loop(p).logs
     assert _digest(logs[:, :base.shape[1]]) == _digest(base)
 
 
@@ -219,11 +219,12 @@ def test_elastic_tether_converges_to_the_rigid_link_at_rate_one(rigid_limit):
 
 def _energy_run(ea):
     cfg = load_config(sets=STATIC + ["sim.duration=10", "sim.feedback='state'", "truth.tether.kind='elastic'",
-                                     f"truth.tether.ea={ea}", "truth.tether.damping=0.0", "initial.q_error=[0.0, 0.0, 0.0]"])
+                                     f"truth.tether.ea={ea}", "truth.tether.damping=0.0", "initial.q_error=[0.0, 0.0, 0.0]",
+                                     "sim.log_every=1"])
     p = prepare(cfg)
-    logs, codes, _, stop, _ = loop(p)
-    assert stop == 0
-    return p, logs[:p.n_steps]
+    trace = loop(p)
+    assert trace.stop_code == 0 and len(trace.logs) == p.n_steps
+    return p, trace.logs
 
 
 def test_energy_is_conserved_without_damping():

@@ -19,7 +19,8 @@ def add_parser(sub) -> None:
     p.add_argument("--workers", type=int, default=None,
                    help=f"parallel processes, at most {MAX_WORKERS} (default: one per core)")
     p.add_argument("--no-scans", action="store_true",
-                   help="skip the sensitivity scans and diagnostics, except those the recorded verdicts cite")
+                   help="skip the sensitivity scans and diagnostics, except those the recorded verdicts cite "
+                        "and those the claims and claim f's noise levels read")
     p.add_argument("--verdicts", metavar="FILE", default=None,
                    help="recorded verdicts (TOML; default: the packaged tethered_sim/paper/verdicts.toml)")
     p.add_argument("--check", action="store_true",
@@ -47,7 +48,8 @@ def cmd_cases(args) -> int:
     try:
         runs = report.run_all(workers=args.workers, progress=progress)
         settle = runs["a"]["config"]["metrics"]["settle_time"]
-        scans = report.run_scans(settle, only=report.needed_scans(verdicts) if args.no_scans else None)
+        scans = report.run_scans(settle, only=report.needed_scans(verdicts) if args.no_scans else None,
+                                 workers=args.workers)
         out, ev = report.write_report(args.out, runs, settle, time.perf_counter() - t0, scans,
                                       verdicts=verdicts, verdicts_path=args.verdicts)
     except TetheredSimError as exc:

@@ -30,6 +30,8 @@ import numpy as np
 from ..errors import ConfigError, ControllerError
 from ..layout import EXO, FLAGS, PAR, PLATFORM, U, X_BAR, YD
 from ..native import FastCall
+from .inputs import block_steps
+from .loop import Trace, TraceBuffer
 from .prepared import Prepared
 
 __all__ = ["ControllerInput", "load_controller", "loop_external"]
@@ -105,19 +107,18 @@ def _check_output(u, t: float) -> np.ndarray:
     return arr
 
 
-def loop_external(p: Prepared, controller, progress=None):
+def loop_external(p: Prepared, controller, progress=None) -> Trace:
     """The sampled-mode loop with `controller` deciding the inputs at every update, one generated step per
-    call; returns (step logs, codes, diags, stop code, stop step) as tethered_sim.sim.loop.loop does."""
-    if p.flags is None:
+    call, over the inputs' blocks; returns the run's Trace as tethered_sim.sim.loop.loop does."""
+    if not p.sampled:
         raise ConfigError('controller.kind = "python" runs in the sampled mode: set sim.mode = "sampled"')
     if hasattr(controller, "reset"):
         controller.reset(p.cfg)
     step, sense = FastCall("step_sampled_external"), FastCall("sense_external")
     L = p.layouts
     n_steps = p.n_steps
-    logs = np.zeros((n_steps, L["log"].size))
-    codes = np.zeros(n_steps)
-    diags = np.zeros((n_steps, L["diag"].size))
+    size = block_steps(p.chunk)
+    logs = np.zeros((size, L["log"].size))
     # the step's own input buffers; x and c are shared with sense_external (bound once, copied into)
     x, c, exo_a, exo_b, exo_c, noise, par, dt, flag, T_c, u_ext = step.inp
     par[:], dt[:], T_c[:] = p.par, p.dt, p.T_c
@@ -128,27 +129,33 @@ def loop_external(p: Prepared, controller, progress=None):
     x_bar, w8 = sense.out
     params = PAR.split(p.par)["params_nom"].copy()
     upd = FLAGS.index("update")
-    E_int, E_half, errors, flags = p.E_int, p.E_half, p.errors, p.flags
-    platform, yd = E_int[:, EXO["platform"]], E_int[:, EXO["yd"]]
+    buf = TraceBuffer(p)
     report_every = max(1, n_steps // 100)
-    stop_code, stop_step = 0, n_steps
-    for k in range(n_steps):
-        exo_a[:], exo_b[:], exo_c[:], noise[:], flag[:] = E_int[k], E_half[k], E_int[k + 1], errors[k], flags[k]
-        if flag[upd] > 0.5:
-            sense.eval()
-            t = float(p.t[k])
-            u_ext[:] = _check_output(controller(ControllerInput(t, x_bar.copy(), float(w8[0]), platform[k].copy(),
-                                                                 yd[k].copy(), params)), t)
-        step.eval()
-        logs[k], diags[k] = log_k, diag_k
-        if code_k[0]:
-            stop_code, stop_step = int(code_k[0]), k
-            codes[k] = code_k[0]
+    stop_code, stop_step, stop_diag = 0, n_steps, None
+    for block in p.inputs.blocks(size):
+        E_int, E_half, errors, flags = block.E_int, block.E_half, block.errors, block.flags
+        platform, yd = E_int[:, EXO["platform"]], E_int[:, EXO["yd"]]
+        end = min(block.n, n_steps - block.k0)
+        for i in range(end):
+            k = block.k0 + i
+            exo_a[:], exo_b[:], exo_c[:], noise[:], flag[:] = E_int[i], E_half[i], E_int[i + 1], errors[i], flags[i]
+            if flag[upd] > 0.5:
+                sense.eval()
+                t = k * p.dt
+                u_ext[:] = _check_output(controller(ControllerInput(t, x_bar.copy(), float(w8[0]), platform[i].copy(),
+                                                                     yd[i].copy(), params)), t)
+            step.eval()
+            logs[i] = log_k
+            if code_k[0]:
+                stop_code, stop_step, stop_diag = int(code_k[0]), k, diag_k.copy()
+                end = i + 1
+                break
+            x[:], c[:] = x_next, c_next
+            if progress is not None and k % report_every == 0:
+                progress(k / n_steps)
+        buf.add(block, logs, block.k0 + end)
+        if stop_code:
             break
-        x[:], c[:] = x_next, c_next
-        if progress is not None and k % report_every == 0:
-            progress(k / n_steps)
     if progress is not None:
         progress(1.0)
-    return logs, codes, diags, stop_code, stop_step
-
+    return buf.trace(stop_code, stop_step, stop_diag)

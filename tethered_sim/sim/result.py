@@ -12,6 +12,7 @@ from .metrics import metrics as compute_metrics
 from ..layout import CODES, DIAG
 from . import truth as truth_models
 from .extensions import extension_log
+from .loop import Trace
 from .prepared import Prepared
 
 __all__ = ["SimResult", "finish", "status_text"]
@@ -45,31 +46,32 @@ def status_text(code: int, diag: np.ndarray, t: float) -> str:
 
 
 @np.errstate(all="ignore")     # metrics of a diverging run: inf is a value, not a warning
-def finish(p: Prepared, logs, stop_diag, stop_code: int, stop_step: int, wall0: float, loop_time: float) -> SimResult:
-    """The result of a run from the loop's step logs and, if it stopped, the diagnostics of its stop
-    step (also used by tethered_sim.batch)."""
+def finish(p: Prepared, trace: Trace, wall0: float, loop_time: float) -> SimResult:
+    """The result of a run from the loop's trace: its logged rows and how it ended (also used by
+    tethered_sim.batch)."""
     cfg = p.cfg
+    stop_code, stop_step = trace.stop_code, trace.stop_step
     # rows before the failing step are finite (the step flags non-finite values); keep its row if finite
-    last = stop_step + 1 if stop_code and np.isfinite(logs[stop_step]).all() else stop_step
-    log_every = int(cfg["sim"]["log_every"]) or max(1, int(round(0.01 / p.dt)))
-    rows = np.arange(0, last, log_every)
-    extra = truth_models.extra_log(cfg, p.layouts["log"], logs[rows])
-    status = "ok" if not stop_code else status_text(stop_code, stop_diag, p.t[stop_step])
-    if rows.size == 0:                 # the very first step failed: nothing finite to log
+    keep = trace.steps < stop_step
+    if stop_code and len(trace.steps) and trace.steps[-1] == stop_step:
+        keep[-1] = bool(np.isfinite(trace.logs[-1]).all())
+    status = "ok" if not stop_code else status_text(stop_code, trace.stop_diag, stop_step * p.dt)
+    if not keep.any():                 # the very first step failed: nothing finite to log
         raise NonFiniteError(f"{status}: the first step gives no finite state to log "
                              "(a configured value is out of the range the model can take)")
-    log = assemble_log(p.t[rows], logs[rows], p.E_int[rows])
+    log = assemble_log(trace.steps[keep] * p.dt, trace.logs[keep], trace.exo[keep])
     m = compute_metrics(log, settle_time=cfg["metrics"]["settle_time"],
                         observer_tolerance=cfg["metrics"]["observer_tolerance"])
     wall = time.perf_counter() - wall0
-    m.update(truth_models.stats(cfg, p.layouts["log"], p.t[:last], logs[:last], p.nominal.r_W))
+    m.update(trace.truth or {})              # the truth models' statistics, from every step (sim.truth)
     m["wall_time"] = wall
     m["loop_time"] = loop_time
     tru = p.truth
     params = {"m_R": tru.m_R, "J_R": list(tru.J_R), "r_W": tru.r_W, "J_W": tru.J_W, "g": tru.g,
               "link_offset": list(cfg["vehicle"]["link_offset"])}
     return SimResult(log, status, params, m, wall,
-                     stopped_at=None if not stop_code else float(p.t[stop_step]),
-                     extension=extension_log(logs[rows], p.layouts["log"]), extra=extra)
+                     stopped_at=None if not stop_code else float(stop_step * p.dt),
+                     extension=extension_log(trace.logs[keep], p.layouts["log"]),
+                     extra=truth_models.extra_log(cfg, p.layouts["log"], trace.logs[keep]))
 
 

@@ -15,10 +15,10 @@ import numpy as np
 from ..errors import PlanError
 from ..layout import ACTUATOR_PARAMS, AIR_PARAMS, EXO, PARAMS, TETHER_PARAMS, TRUTH_PARAMS, U, X
 from ..native import evaluate
-from ..world.wind import wind_rows
+from ..world.wind import GustStream
 
-__all__ = ["MAX_OMEGA_DT", "SNAP_WINDOW", "apply_wind", "check_step", "extend_state", "extra_log", "initial_input",
-           "par_blocks", "stats", "truth_suffix", "wind_on"]
+__all__ = ["MAX_OMEGA_DT", "SNAP_WINDOW", "TruthStats", "WindBlocks", "check_step", "truth_stats", "extend_state", "extra_log",
+           "initial_input", "par_blocks", "truth_suffix", "wind_on"]
 
 MAX_OMEGA_DT = 1.0       # elastic: RK4 at omega dt <= 1 (numerical damping ratio <= 0.006, frequency error <= 0.6 %)
 SNAP_WINDOW = 0.25       # s: the snap load is the peak tension within this time after the tether re-tensions
@@ -61,10 +61,28 @@ def par_blocks(cfg: dict, r_W_true: float) -> dict:
     return {"tether": tether, "actuators": act, "air": air}
 
 
-def apply_wind(cfg: dict, rows: np.ndarray, n_pad: int, dt: float) -> np.ndarray:
-    """The exo rows (t_k then t_k + dt/2, as prepare samples them) with the air velocity block filled."""
-    rows[:, EXO["wind"]] = wind_rows(cfg["truth"]["wind"], n_pad, dt, cfg["sim"]["seed"])
-    return rows
+class WindBlocks:
+    """The air velocity at the steps and mid-steps of consecutive blocks (mean + Dryden gusts): one gust stream
+    on the half-step grid, so the blocks give the values of one block over the whole run."""
+
+    def __init__(self, spec: dict, dt: float, seed: int):
+        self.mean = np.asarray(spec["mean"], dtype=float)
+        self.stream = (GustStream(spec["sigma"], spec["length_scale"], self.mean, dt / 2, seed)
+                       if spec["turbulence"] == "dryden" else None)
+        self.k = 0                                   # the next block's first step
+
+    def fill(self, k0: int, n: int, rows_int: np.ndarray, rows_half: np.ndarray) -> None:
+        """The wind block of the exo rows at t_k0 .. t_{k0+n} (rows_int) and t_k + dt/2 (rows_half)."""
+        if k0 != self.k:
+            raise ValueError(f"wind: blocks must come in order (step {k0}, expected {self.k})")
+        rows_int[:, EXO["wind"]] = self.mean
+        rows_half[:, EXO["wind"]] = self.mean
+        if self.stream is not None:
+            g = self.stream.next(2 * n)              # half-grid samples 2 k0 .. 2 (k0 + n) - 1
+            rows_int[:n, EXO["wind"]] += g[0::2]
+            rows_half[:, EXO["wind"]] += g[1::2]
+            rows_int[n, EXO["wind"]] += self.stream.peek()       # t_{k0+n}: the next block's first sample
+        self.k = k0 + n
 
 
 def _m_eff(params) -> float:
@@ -153,66 +171,105 @@ def extra_log(cfg: dict, lay, step_log: np.ndarray) -> dict:
     return out
 
 
-def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
-    """[start, stop) index runs where mask is true."""
-    d = np.diff(np.concatenate([[0], mask.astype(np.int8), [0]]))
-    return list(zip(np.flatnonzero(d == 1).tolist(), np.flatnonzero(d == -1).tolist()))
+class TruthStats:
+    """The truth statistics of a run for summary.json (metrics), accumulated from every step's log row block by
+    block (the loop keeps only the logged rows): slack intervals (f_L <= 0) and snap loads (the peak tension
+    within SNAP_WINDOW after re-tensioning), saturation events (entries into saturation) and time saturated
+    per input of the commands, and the air velocity and airspeed at the vehicle."""
 
+    def __init__(self, cfg: dict, lay, dt: float, r_W_nominal: float):
+        self.dt = dt
+        self.tether = cfg["truth"]["tether"]["kind"] != "rigid"
+        self.act = bool(cfg["truth"]["actuators"]["enabled"])
+        self.wind = wind_on(cfg)
+        self.lay = lay
+        a = cfg["truth"]["actuators"]
+        self.lo = np.array([a["thrust_min"], *(-np.asarray(a["torque_max"])), -a["winch_torque_max"] / r_W_nominal])
+        self.hi = np.array([a["thrust_max"], *a["torque_max"], a["winch_torque_max"] / r_W_nominal])
+        self.window = max(1, int(round(SNAP_WINDOW / dt)))
+        self.slack_start: int | None = None          # the open slack run's first step
+        self.snap: dict | None = None                 # the open snap window: {step, peak, at, left}
+        self.intervals, self.snaps = [], []
+        self.slack_count, self.slack_steps, self.max_f_L, self.n = 0, 0, -math.inf, 0
+        self.sat_prev = np.zeros(5, dtype=bool)
+        self.sat_events, self.sat_steps = np.zeros(5, dtype=int), np.zeros(5, dtype=int)
+        self.w_sum, self.w_sq, self.air_max = np.zeros(3), np.zeros(3), 0.0
 
-def tether_stats(t: np.ndarray, f_L: np.ndarray) -> dict:
-    """Slack intervals (f_L <= 0) and snap loads (peak tension within SNAP_WINDOW after re-tensioning)."""
-    dt = float(t[1] - t[0]) if len(t) > 1 else 0.0
-    runs = _runs(f_L <= 0)
-    intervals, snaps = [], []
-    for i, (a, b) in enumerate(runs):
-        end = float(t[b]) if b < len(t) else float(t[-1]) + dt
-        intervals.append([float(t[a]), end])
-        if b < len(t):                                # re-tensioned at step b
-            stop = min(runs[i + 1][0] if i + 1 < len(runs) else len(t), b + max(1, int(round(SNAP_WINDOW / dt))))
-            k = b + int(np.argmax(f_L[b:stop]))
-            snaps.append({"t": float(t[b]), "t_peak": float(t[k]), "peak_f_L": float(f_L[k])})
-    return {"slack_count": len(runs), "slack_time": float(sum(b - a for a, b in runs) * dt),
-            "slack_intervals": intervals[:MAX_LISTED], "snap_loads": snaps[:MAX_LISTED],
-            "max_snap_load": max((s["peak_f_L"] for s in snaps), default=None),
-            "max_f_L": float(np.max(f_L)) if len(f_L) else None}
+    def add(self, k0: int, step_log: np.ndarray) -> None:
+        """The step log rows of steps k0, k0 + 1, ... (every step, in order)."""
+        if len(step_log) == 0:
+            return
+        b = self.lay.split(step_log)
+        self.n += len(step_log)
+        if self.tether:
+            self._tether(k0, b["f_L"][:, 0])
+        if self.act:
+            sat = (b["u"] < self.lo) | (b["u"] > self.hi)
+            prev = np.vstack([self.sat_prev, sat[:-1]])
+            self.sat_events += np.sum(sat & ~prev, axis=0)
+            self.sat_steps += np.sum(sat, axis=0)
+            self.sat_prev = sat[-1]
+        if self.wind:
+            w = b["wind"]
+            self.w_sum += w.sum(axis=0)
+            self.w_sq += (w * w).sum(axis=0)
+            air = np.linalg.norm(X.split(b["x"])["v_R"] - w, axis=1)
+            self.air_max = max(self.air_max, float(air.max()))
 
+    def _tether(self, k0: int, f: np.ndarray) -> None:
+        self.max_f_L = max(self.max_f_L, float(f.max()))
+        slack = f <= 0
+        self.slack_steps += int(slack.sum())
+        for i in range(len(f)):                       # the transitions only: a few per block
+            k = k0 + i
+            if self.snap is not None:
+                if slack[i] or self.snap["left"] == 0:
+                    self._close_snap()
+                else:
+                    if f[i] > self.snap["peak"]:
+                        self.snap["peak"], self.snap["at"] = float(f[i]), k
+                    self.snap["left"] -= 1
+            if slack[i] and self.slack_start is None:
+                self.slack_start = k
+                self.slack_count += 1
+            elif not slack[i] and self.slack_start is not None:
+                self.intervals.append([self.slack_start * self.dt, k * self.dt])
+                self.slack_start = None
+                self.snap = {"step": k, "peak": float(f[i]), "at": k, "left": self.window - 1}
 
-def actuator_stats(cfg: dict, t: np.ndarray, u_cmd: np.ndarray, r_W_nominal: float) -> dict:
-    """Saturation events (entries into saturation) and time saturated, per input, of the commands."""
-    a = cfg["truth"]["actuators"]
-    dt = float(t[1] - t[0]) if len(t) > 1 else 0.0
-    lo = np.array([a["thrust_min"], *(-np.asarray(a["torque_max"])), -a["winch_torque_max"] / r_W_nominal])
-    hi = np.array([a["thrust_max"], *a["torque_max"], a["winch_torque_max"] / r_W_nominal])
-    out = {}
-    for i, name in enumerate(_U_NAMES):
-        sat = (u_cmd[:, i] < lo[i]) | (u_cmd[:, i] > hi[i])
-        runs = _runs(sat)
-        out[name] = {"events": len(runs), "time": float(sat.sum() * dt)}
-    out["events"] = sum(v["events"] for v in out.values())
-    return out
+    def _close_snap(self) -> None:
+        s = self.snap
+        self.snaps.append({"t": s["step"] * self.dt, "t_peak": s["at"] * self.dt, "peak_f_L": s["peak"]})
+        self.snap = None
 
-
-def wind_stats(wind: np.ndarray, v: np.ndarray) -> dict:
-    """Air velocity at the vehicle and airspeed |v - w| over the run."""
-    air = np.linalg.norm(v - wind, axis=1)
-    return {"mean": wind.mean(axis=0).tolist() if len(wind) else None,
-            "std": wind.std(axis=0).tolist() if len(wind) else None,
-            "max_airspeed": float(air.max()) if len(air) else None}
-
-
-def stats(cfg: dict, lay, t: np.ndarray, step_log: np.ndarray, r_W_nominal: float) -> dict:
-    """The truth statistics of a run for summary.json (metrics), from every step's log row up to the stop."""
-    out = {}
-    if lay.name == "log":
+    def result(self) -> dict:
+        out = {}
+        if self.tether:
+            intervals = list(self.intervals)
+            if self.slack_start is not None:          # slack at the end
+                intervals.append([self.slack_start * self.dt, self.n * self.dt])
+            if self.snap is not None:
+                self._close_snap()
+            out["tether"] = {"slack_count": self.slack_count, "slack_time": self.slack_steps * self.dt,
+                             "slack_intervals": intervals[:MAX_LISTED], "snap_loads": self.snaps[:MAX_LISTED],
+                             "max_snap_load": max((s["peak_f_L"] for s in self.snaps), default=None),
+                             "max_f_L": self.max_f_L if self.n else None}
+        if self.act:
+            act = {name: {"events": int(self.sat_events[i]), "time": float(self.sat_steps[i] * self.dt)}
+                   for i, name in enumerate(_U_NAMES)}
+            act["events"] = int(self.sat_events.sum())
+            out["actuators"] = act
+        if self.wind:
+            n = max(self.n, 1)
+            mean = self.w_sum / n
+            out["wind"] = {"mean": mean.tolist(), "std": np.sqrt(np.maximum(self.w_sq / n - mean**2, 0)).tolist(),
+                           "max_airspeed": self.air_max}
         return out
-    b = lay.split(step_log)
-    if cfg["truth"]["tether"]["kind"] != "rigid":
-        out["tether"] = tether_stats(t, b["f_L"][:, 0])
-    if cfg["truth"]["actuators"]["enabled"]:
-        out["actuators"] = actuator_stats(cfg, t, b["u"], r_W_nominal)
-    if wind_on(cfg):
-        out["wind"] = wind_stats(b["wind"], X.split(b["x"])["v_R"])
-    return out
+
+
+def truth_stats(cfg: dict, lay, dt: float, r_W_nominal: float) -> TruthStats | None:
+    """The accumulator of the configured truth's statistics (None: today's truth, nothing to record)."""
+    return None if lay.name == "log" else TruthStats(cfg, lay, dt, r_W_nominal)
 
 
 def initial_input(u_hold0: np.ndarray, tau_scale: float) -> np.ndarray:

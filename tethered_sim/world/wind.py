@@ -25,7 +25,7 @@ import math
 
 import numpy as np
 
-__all__ = ["GustStream", "PAGE", "STREAM", "dryden_psd", "mil_f_8785c_low_altitude", "wind_axes", "wind_rows"]
+__all__ = ["GustStream", "PAGE", "STREAM", "dryden_psd", "mil_f_8785c_low_altitude", "wind_axes"]
 
 PAGE = 4096              # noise samples per page (one rng per page)
 STREAM = 101             # rng stream id of the gusts: default_rng([seed, STREAM, page]); the sensors use [seed, i]
@@ -147,6 +147,11 @@ class GustStream:
             done += m
         return out
 
+    def peek(self) -> np.ndarray:
+        """The next sample (3,) without taking it (it needs no noise: the output of the current state)."""
+        y = np.array([float(f.C @ x) for f, x in zip(self.filters, self.state)])
+        return y @ self.axes
+
     def next(self, n: int) -> np.ndarray:
         """The next n samples, (n, 3) in the world frame (one sample after another: the same arithmetic
         whatever the blocks)."""
@@ -173,15 +178,3 @@ class GustStream:
         self.state = [np.array([xu]), np.array([v0, v1]), np.array([w0, w1])]
         self.k += n
         return np.array(out).reshape(n, 3) @ self.axes
-
-
-def wind_rows(spec: dict, n_pad: int, dt: float, seed: int) -> np.ndarray:
-    """(2 n_pad + 1, 3) air velocity (mean + gust, world frame) at t_k = k dt (k = 0..n_pad) followed by
-    t_k + dt/2 (k = 0..n_pad-1): the order of the step's exo rows."""
-    mean = np.asarray(spec["mean"], dtype=float)
-    out = np.tile(mean, (2 * n_pad + 1, 1))
-    if spec["turbulence"] == "dryden":
-        g = GustStream(spec["sigma"], spec["length_scale"], mean, dt / 2, seed).next(2 * n_pad + 1)
-        out[: n_pad + 1] += g[0::2]
-        out[n_pad + 1:] += g[1::2]
-    return out
