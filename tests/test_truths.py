@@ -518,3 +518,17 @@ def test_log_csv_has_the_truth_columns_only_when_on(tmp_path):
     from tethered_sim.layout import LOG_COLUMNS
 
     assert (tmp_path / "off" / "log.csv").read_text().splitlines()[0].split(",") == list(LOG_COLUMNS)
+
+
+def test_wind_inputs_block_by_block_equal_one_block():
+    """The run's inputs come in blocks; the wind (mean + gusts) of the blocks is that of one block over the run,
+    the last row of a block (t_{k0+n}) included."""
+    cfg = load_config(sets=["sim.duration=1.2", "truth.tether.kind='elastic'", "truth.wind.enabled=true",
+                            "truth.wind.mean=[3.0, 1.0, 0.0]", "truth.wind.turbulence='dryden'"])
+    p = prepare(cfg)
+    whole = p.inputs.tables()
+    w = EXO["wind"]
+    blocks = [(b.k0, b.n, b.E_int[:, w].copy(), b.E_half[:, w].copy()) for b in p.inputs.blocks(100)]
+    for k0, n, e_int, e_half in blocks:
+        assert np.array_equal(e_int, whole.E_int[k0:k0 + n + 1, w]) and np.array_equal(e_half, whole.E_half[k0:k0 + n, w])
+    assert len(blocks) > 2 and whole.E_int[:, w].std(axis=0)[0] > 0
