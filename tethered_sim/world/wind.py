@@ -147,10 +147,18 @@ class GustStream:
             done += m
         return out
 
+    def _world(self, y: np.ndarray) -> np.ndarray:
+        """Gust-axes samples (n, 3) in the world frame, element by element (a BLAS product could sum in an
+        order that depends on n, and the blocks would then differ in the last bit)."""
+        A = self.axes
+        return y[:, 0:1] * A[0] + y[:, 1:2] * A[1] + y[:, 2:3] * A[2]
+
     def peek(self) -> np.ndarray:
-        """The next sample (3,) without taking it (it needs no noise: the output of the current state)."""
-        y = np.array([float(f.C @ x) for f, x in zip(self.filters, self.state)])
-        return y @ self.axes
+        """The next sample (3,) without taking it (it needs no noise: the output of the current state), with
+        the arithmetic of `next`."""
+        (cu,), (vc0, vc1), (wc0, wc1) = (f.C.tolist() for f in self.filters)
+        (xu,), (v0, v1), (w0, w1) = (x.tolist() for x in self.state)
+        return self._world(np.array([[cu * xu, vc0 * v0 + vc1 * v1, wc0 * w0 + wc1 * w1]]))[0]
 
     def next(self, n: int) -> np.ndarray:
         """The next n samples, (n, 3) in the world frame (one sample after another: the same arithmetic
@@ -177,4 +185,4 @@ class GustStream:
             w0, w1 = wa * w0 + wb * w1 + (wla * z3 + wlb * z4), wc * w0 + wd * w1 + (wlc * z3 + wld * z4)
         self.state = [np.array([xu]), np.array([v0, v1]), np.array([w0, w1])]
         self.k += n
-        return np.array(out).reshape(n, 3) @ self.axes
+        return self._world(np.array(out).reshape(n, 3))
