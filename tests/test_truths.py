@@ -13,6 +13,7 @@ from tethered_sim.layout import ACTUATOR_PARAMS, AIR_PARAMS, EXO, PAR, PARAMS, T
 from tethered_sim.native import evaluate, manifest
 from tethered_sim.sim import loop, prepare, run_simulation
 from tethered_sim.sim.log import col
+from tethered_sim.sim.truth import NO_LIMIT
 from tethered_sim.world.wind import GustStream, dryden_psd, mil_f_8785c_low_altitude
 from tests import truth_reference as ref
 
@@ -47,7 +48,7 @@ def test_rigid_truth_with_inert_actuators_and_air_is_todays_arithmetic(mode):
     p.function = p.function + "_rigidx"
     p.layouts = {k: layout(v) for k, v in manifest()["functions"][p.function]["layouts"].items()}
     A = ACTUATOR_PARAMS.split(PAR.split(p.par)["actuators"])
-    assert A["rotor_tau"][0] == 0 and math.isinf(A["thrust_max"][0])      # inert: what par_blocks gives when off
+    assert A["rotor_tau"][0] == 0 and A["thrust_max"][0] == NO_LIMIT and np.all(np.isfinite(p.par))      # inert: what par_blocks gives when off
     x = p.layouts["x"]
     p.x0 = x.pack(**{**layout("x").split(p.x0), "act_f_R": 0.0, "act_tau_R": [0.0] * 3, "act_tau_W_bar": 0.0})
     logs = loop(p).logs

@@ -17,9 +17,10 @@ from ..layout import ACTUATOR_PARAMS, AIR_PARAMS, EXO, PARAMS, TETHER_PARAMS, TR
 from ..native import evaluate
 from ..world.wind import GustStream
 
-__all__ = ["MAX_OMEGA_DT", "SNAP_WINDOW", "TruthStats", "WindBlocks", "check_step", "truth_stats", "extend_state", "extra_log",
+__all__ = ["MAX_OMEGA_DT", "NO_LIMIT", "SNAP_WINDOW", "TruthStats", "WindBlocks", "check_step", "truth_stats", "extend_state", "extra_log",
            "initial_input", "par_blocks", "truth_suffix", "wind_on"]
 
+NO_LIMIT = float(np.finfo(float).max)   # the actuator limits when the actuators are off
 MAX_OMEGA_DT = 1.0       # elastic: RK4 at omega dt <= 1 (numerical damping ratio <= 0.006, frequency error <= 0.6 %)
 SNAP_WINDOW = 0.25       # s: the snap load is the peak tension within this time after the tether re-tensions
 MAX_LISTED = 50          # slack intervals and snap loads listed in the summary (all are counted)
@@ -51,8 +52,8 @@ def par_blocks(cfg: dict, r_W_true: float) -> dict:
                                    thrust_min=a["thrust_min"], thrust_max=a["thrust_max"], torque_max=a["torque_max"],
                                    winch_max=a["winch_torque_max"] / r_W_true, drum_coulomb=a["drum_coulomb"],
                                    drum_viscous=a["drum_viscous"], drum_speed=a["drum_friction_speed"])
-    else:                     # no lag, no limits (fmin/fmax with +-inf are exact), no friction
-        inf = math.inf
+    else:                     # no lag, no limits (fmin/fmax with +-DBL_MAX are exact for every finite value; finite
+        inf = NO_LIMIT        # so that par stays finite: evaluate() refuses non-finite inputs), no friction
         act = ACTUATOR_PARAMS.pack(rotor_tau=0.0, winch_tau=0.0, thrust_min=-inf, thrust_max=inf,
                                    torque_max=[inf] * 3, winch_max=inf, drum_coulomb=0.0, drum_viscous=0.0,
                                    drum_speed=1.0)
