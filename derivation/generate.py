@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-from . import baseline, batch, decoupling, exo, extensions, flatness, layout, observer, step, step_ext, truth
+from . import baseline, batch, decoupling, exo, extensions, flatness, layout, observer, step, step_ext, tether, truth
 from .codegen import CSE, arithmetic_ops, source_stamp, sx_function, write_c
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -49,6 +49,8 @@ def specs() -> dict[str, Spec]:
     a = A.inputs
     T = truth.derive()
     t = T.inputs
+    Ta = truth.derive(extended=True)
+    ta = Ta.inputs
     Rl = truth.derive_relative()
     r = Rl.inputs
     out = [
@@ -71,6 +73,11 @@ def specs() -> dict[str, Spec]:
              [("x", t["x"]), ("u", t["u"]), ("platform_w", t["platform"]), ("params_t", t["params"])],
              [("x_dot", T.x_dot), ("f_L", [T.f_L]), ("acc", list(T.acc)), ("l", [T.l]),
               ("l_dot", [T.l_dot])]),
+        Spec("truth", "truth_air", Ta.P,
+             [("x", ta["x"]), ("u", ta["u"]), ("platform_w", ta["platform"]), ("params_t", ta["params"]),
+              ("F_air", ta["air"])],
+             [("x_dot", Ta.x_dot), ("f_L", [Ta.f_L]), ("acc", list(Ta.acc)), ("l", [Ta.l]),
+              ("l_dot", [Ta.l_dot])]),
         Spec("truth", "relative", Rl.P,
              [("x", r["x"]), ("p_C", r["p_C"]), ("p_C_dot", r["p_C_dot"]), ("R_C", r["R_C"]),
               ("w_C", r["w_C"]), ("o", r["o"])],
@@ -127,12 +134,14 @@ def build_functions() -> dict[str, list[ca.Function]]:
         "model": [fn["model"]],
         "flatness": [fn["flatness"]],
         "observer": [fn["attitude"], fn["observer_rhs"]],
-        "truth": [fn["truth"], fn["relative"]],
+        "truth": [fn["truth"], fn["relative"], fn["truth_air"], tether.segments_function()],
         "baseline": [fn["baseline"], fn["faithful_baseline"]],
         "step": step.build(fn),
         "extensions": extensions.functions(),
         "step_ext": step_ext.build(fn),     # the opt-in controller variants (generated/step.c is the paper's)
         "exo": exo.build(),                 # the exogenous inputs in closed form (derivation/exo.py)
+        # the truth models of derivation/truths.py: their steps and their rates alone (for the tests)
+        "truths": step.build(fn, truths=step.NEW_TRUTHS) + [T(fn).rates_function() for T in step.NEW_TRUTHS],
     }
 
 
@@ -178,7 +187,7 @@ def _exo_reads(f: ca.Function) -> dict:
 def manifest(groups: dict[str, list[ca.Function]], stamp: str) -> dict:
     """The manifest of generated files: every function's signature, layouts and op count, the layouts."""
     funcs = {}
-    steps = {f.name(): f for g in ("step", "step_ext") for f in groups[g] if f.name().startswith("step_")}
+    steps = {f.name(): f for g in ("step", "step_ext", "truths") for f in groups[g] if f.name().startswith("step_")}
     for module, fs in groups.items():
         for f in fs:
             funcs[f.name()] = {
@@ -193,7 +202,8 @@ def manifest(groups: dict[str, list[ca.Function]], stamp: str) -> dict:
             if module == "exo":
                 funcs[f.name()]["kernel"] = "tethered_exo_" + f.name()
     return {"stamp": stamp, "functions": funcs, **layout.manifest_entry(),
-            "constants": {"chunk": step.CHUNK, "lanes": batch.LANES}}
+            "constants": {"chunk": step.CHUNK, "lanes": batch.LANES,
+                                                               "n_segments": layout.N_SEGMENTS}}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -204,9 +214,10 @@ def main(argv: list[str] | None = None) -> int:
     groups = build_functions()
     for module, fs in groups.items():
         write_c(out, module, fs, stamp)
-    # lane-batched kernels for the steps sweeps run (not the external controller's: it is called from Python)
-    batch.write(out, [f for f in groups["step"] if f.name().startswith("step_") and step.External.name not in f.name()],
-                stamp)
+    # lane-batched kernels for the steps sweeps run (not the external controller's: it is called from Python;
+    # of the truth models' only those in their batch_modes)
+    batch.write(out, [f for g in ("step", "truths") for f in groups[g]
+                      if f.name() in step.BATCHED and step.External.name not in f.name()], stamp)
     batch.write_maps(out, groups["exo"], {f.name(): exo.kernel_columns(f) for f in groups["exo"]}, stamp)
     man = manifest(groups, stamp)
     (out / "manifest.json").write_text(json.dumps(man, indent=2, sort_keys=True) + "\n")

@@ -12,7 +12,8 @@ built from two parts:
 * the controller (`Decoupling`: the law (16)-(18) with its compensator; `Baseline`: Sec. V f),
   which reads the controller's copy of the platform (w_1, exo block `platform`);
 * the truth (`RigidTruth`: the Cartesian Newton-Euler model with the rigid link of
-  derivation/truth.py), which reads the exact platform motion (exo blocks p_C .. w_C).
+  derivation/truth.py; the truths of derivation/truths.py: rigid with actuators and air, elastic,
+  lumped-mass tether), which reads the exact platform motion (exo blocks p_C .. w_C, wind).
 
 Step functions are named step_<mode><controller><truth> (e.g. step_sampled_baseline) and
 chunk_<...> for CHUNK steps at once. The observer (W_R, sigma) and the law read w_1; the truth
@@ -25,20 +26,26 @@ import casadi as ca
 
 from .layout import (C, CODES, COMP, DIAG, EXO, FLAGS, LOG, MEAS, NOISE, PAR, PARAMS, PLATFORM, TRUTH_PARAMS, U,
                      U_BAR, X, YD, Z_HAT)
+from .tether import quat_rate
+from .truths import NEW_TRUTHS
 
 CHUNK = 50
 L_MIN, COS_DELTA_MIN, W8_MIN, PARALLEL_MIN = 1e-3, 1e-3, 1e-9, 1e-6
 # step function name -> {input/output: layout}, filled by build() and recorded in the manifest
 STEP_LAYOUTS: dict[str, dict] = {}
-# the parts a step is composed of (stage, sample_update, ...) -> the controller's layouts of their ports
+# step functions that get a lane-batched kernel (generated/batch.c): their truth's batch_modes
+BATCHED: set[str] = set()
+# the parts a step is composed of (stage, sample_update, ...) -> the layouts of their ports (the
+# controller's, and the truth's x and log)
 PART_LAYOUTS: dict[str, dict] = {}
 
 
 def _port_layouts(K, T) -> dict:
-    """The layouts of a step's inputs and outputs; the truth model decides the layout of x, the controller
-    those of c, noise, par, flags and log."""
+    """The layouts of a step's inputs and outputs; the truth model decides the layout of x (and of the log, when
+    it has blocks of its own: the truths of derivation/truths.py run with the controllers whose log is log),
+    the controller those of c, noise, par, flags and log."""
     return {"x": T.x, "c": K.c, "exo_a": EXO, "exo_b": EXO, "exo_c": EXO, "noise": K.noise, "par": K.par,
-            "flags": K.flags, "x_next": T.x, "c_next": K.c, "log": K.log, "diag": DIAG}
+            "flags": K.flags, "x_next": T.x, "c_next": K.c, "log": K.log if T.log is LOG else T.log, "diag": DIAG}
 
 
 def quat_R(q):
@@ -47,14 +54,6 @@ def quat_R(q):
     return ca.vertcat(1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
                       2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
                       2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y))
-
-
-def quat_rate(q, w):
-    """q_dot = 1/2 q (x) [0, w] for body rates w."""
-    return 0.5 * ca.vertcat(-q[1] * w[0] - q[2] * w[1] - q[3] * w[2],
-                            q[0] * w[0] + q[2] * w[2] - q[3] * w[1],
-                            q[0] * w[1] + q[3] * w[0] - q[1] * w[2],
-                            q[0] * w[2] + q[1] * w[1] - q[2] * w[0])
 
 
 def attitude_filter_rate(q_att, R_meas, gyro, k):
@@ -175,11 +174,15 @@ class RigidTruth:
     rigid length constraint (the paper's model); its state is x.
 
     A truth model names its step functions (`name`, a suffix), the layout of its state (`x`: it may add
-    blocks after x's), its rates under the inputs the truth receives, the link coordinates the encoders
-    and the log read, and what an RK4 step does to its state afterwards (`normalize`)."""
+    blocks after x's) and of its log row (`log`), its rates under the inputs the truth receives, the link
+    coordinates the log reads, what the encoders read, and what an RK4 step does to its state afterwards
+    (`normalize`); derivation/truths.py documents the whole interface (pre_step, batch_modes)."""
 
     name = ""
     x = X
+    log = LOG
+    batch_modes = ("continuous", "sampled")
+    pre_step = None
 
     def __init__(self, fn):
         self.fn = fn
@@ -199,6 +202,16 @@ class RigidTruth:
         """The state after an RK4 step, its quaternion renormalized."""
         b = self.x.split(x_next)
         return self.x.cat(**{**b, "q_R": b["q_R"] / ca.norm_2(b["q_R"])})
+
+    def base_x(self, x):
+        return x
+
+    def encoders(self, x, E, P, q):
+        """(l, phi, delta) the winch and gimbal encoders read: the link coordinates."""
+        return q[0], q[1], q[2]
+
+    def log_row(self, log, x, u, E, P):
+        return log
 
 
 class External(Baseline):
@@ -226,17 +239,25 @@ class UserLaw(Baseline):
 
 
 CONTROLLERS = (Decoupling, Baseline, External)
-TRUTHS = (RigidTruth,)
+TRUTHS = (RigidTruth, *NEW_TRUTHS)
+# the controllers the truth models of derivation/truths.py are generated for (today's truth: every one)
+TRUTH_CONTROLLERS = (Decoupling, Baseline)
 
 
-def build(fn: dict[str, ca.Function], controllers=CONTROLLERS) -> list[ca.Function]:
-    """Step functions for every controller and truth (the baseline's when it is generated)."""
+def build(fn: dict[str, ca.Function], controllers=CONTROLLERS, truths=(RigidTruth,)) -> list[ca.Function]:
+    """Step functions for every controller and truth (the baseline's when it is generated). The parts of
+    a step (stage, sample_update, ...) are returned for today's rigid truth only (tests and tools read
+    them); the other truths' steps are flat SX functions that need nothing else, generated for the
+    controllers of TRUTH_CONTROLLERS."""
     out = []
     for K in controllers:
         if K is Baseline and "baseline" not in fn:
             continue
-        for T in TRUTHS:
-            out += _build_kind(fn, K(fn), T(fn))
+        for T in truths:
+            if T is not RigidTruth and K not in TRUTH_CONTROLLERS:
+                continue
+            parts, steps = _build_kind(fn, K(fn), T(fn))
+            out += (parts if T is RigidTruth else []) + steps
     return out
 
 
@@ -251,8 +272,7 @@ def _build_kind(fn, K, T) -> list[ca.Function]:
 
     def truth(u):
         """Truth rates with the commanded winch torque converted for the true drum radius."""
-        b = U.split(u)
-        return T.rates(x, U.cat(f_R=b["f_R"], tau_R=b["tau_R"], tau_W_bar=b["tau_W_bar"] * P["tau_scale"]), E, P)
+        return T.rates(x, _truth_input(u, P), E, P)
 
     q, q_dot, R_R = T.link(x, E, P)
     w_R = T.x.split(x)["w_R"]
@@ -261,7 +281,8 @@ def _build_kind(fn, K, T) -> list[ca.Function]:
         """Ideal measurements plus errors; the accelerometer uses the previous input (offset case)."""
         _, f_L_prev, acc = truth(u_prev)
         R = ca.reshape(R_R, 3, 3).T
-        ideal = K.meas.cat(encoder_l=q[0], encoder_phi=q[1], encoder_delta=q[2], accelerometer=acc,
+        enc_l, enc_phi, enc_delta = T.encoders(x, E, P, q)
+        ideal = K.meas.cat(encoder_l=enc_l, encoder_phi=enc_phi, encoder_delta=enc_delta, accelerometer=acc,
                            gyroscope=w_R, magnetometer=R.T @ P["h_W"], **K.extra_meas(q, f_L_prev, E, P))
         return ideal + noise
 
@@ -305,8 +326,8 @@ def _build_kind(fn, K, T) -> list[ca.Function]:
     q_att_dot = attitude_filter_rate(q_att, R_meas, gyro(meas), P["k_att"])
     c_dot = K.c.cat(comp=K.comp_rate(comp, held), z_hat=z_dot, s_int=xi, u_hold=ca.SX.zeros(5),
                     meas=ca.SX.zeros(12), q_att=q_att_dot, **K.extra_rates(S, meas, u, x_used, ctx, E, P))
-    log = K.log.cat(x=x, q=q, q_dot=q_dot, f_L=f_L, psi=psi_of(R_R), u=u, z_hat=z_hat, w_8=w8, psi_hat=psi_of(R_hat),
-                    **K.extra_log(S))
+    log = T.log_row(K.log.cat(x=T.base_x(x), q=q, q_dot=q_dot, f_L=f_L, psi=psi_of(R_R), u=u, z_hat=z_hat, w_8=w8,
+                              psi_hat=psi_of(R_hat), **K.extra_log(S)), x, _truth_input(u, P), E, P)
     diag = DIAG.cat(f_L=f_L, f_R=U.split(u)["f_R"], l=q[0], cos_delta=ca.cos(q[2]), w_8=w8, s1_x_h=s1h)
     stage = ca.Function("stage" + suffix, [x, c, exo, noise, par, *extra], [x_dot, c_dot, log, diag, u],
                         ["x", "c", "exo", "noise", "par", *extra_names], ["x_dot", "c_dot", "log", "diag", "u"],
@@ -356,13 +377,27 @@ def _build_kind(fn, K, T) -> list[ca.Function]:
                           [K.c.cat(**{**S, "comp": K.applied_comp(comp, u_hold, tau)})])
     applied = ca.Function("applied" + suffix, [c], [K.applied(comp, u_hold, 0)])
     fns = [stage, update, held_stage, advance, applied]
-    for f in fns:
+    log_row = None
+    if T.log is not LOG:                 # the truth's own log blocks after log's (sampled step)
+        lg = LOG.sym("log")
+        log_row = ca.Function("log_row" + suffix, [lg, x, exo, par, c],
+                              [T.log_row(lg, x, _truth_input(K.applied(comp, u_hold, 0), P), E, P)], {"cse": True})
+        fns.append(log_row)
+    if T.pre_step is not None:
+        fns.append(T.pre_step)
+    for f in fns + ([T.rates_function()] if hasattr(T, "rates_function") else []):
         PART_LAYOUTS[f.name()] = {"c": K.c, "noise": K.noise, "par": K.par, "flags": K.flags,
-                                  "log": K.log}
-    steps = _steps(suffix, K, T, stage, update, held_stage, advance, applied)
+                                  "log": K.log if T.log is LOG else T.log, "x": T.x, "x_pre": T.x}
+    steps = _steps(suffix, K, T, stage, update, held_stage, advance, applied, log_row)
     if K.inputs:                     # an external controller: what it reads, as one flat function
         steps.append(_expanded(sense))
-    return fns + steps
+    return fns, steps
+
+
+def _truth_input(u, P):
+    """The input u as the truth receives it: the winch torque converted for the true drum radius."""
+    b = U.split(u)
+    return U.cat(f_R=b["f_R"], tau_R=b["tau_R"], tau_W_bar=b["tau_W_bar"] * P["tau_scale"])
 
 
 def _normalize_c(K, cn):
@@ -382,8 +417,8 @@ def _code(diag_min, stop_on_slack, xn, cn, log):
             + CODES["singular"] * singular + CODES["nonfinite"] * nonfinite)
 
 
-def _steps(suffix, K, T, stage, update, held, advance, applied):
-    x, c = T.x.sym(kind=ca.MX), K.c.sym(kind=ca.MX)
+def _steps(suffix, K, T, stage, update, held, advance, applied, log_row=None):
+    x_in, c = T.x.sym(kind=ca.MX), K.c.sym(kind=ca.MX)
     ea, eb, ec = (EXO.sym(n, ca.MX) for n in ("exo_a", "exo_b", "exo_c"))
     noise, par = K.noise.sym(kind=ca.MX), K.par.sym(kind=ca.MX)
     extra = [ca.MX.sym(name, n) for name, n in K.inputs]
@@ -391,10 +426,18 @@ def _steps(suffix, K, T, stage, update, held, advance, applied):
     dt = ca.MX.sym("dt")
     out = []
     stop_on_slack = K.par.split(par)["stop_on_slack"]
+
+    def pre(c_now):
+        """The state the RK4 starts from: the truth's update at the step start (segments), else x."""
+        if T.pre_step is None:
+            return x_in
+        return T.pre_step(x_in, _truth_input(applied(c_now), PAR.split(par)), ea, ec, par, dt)
+
     names_in = ["x", "c", "exo_a", "exo_b", "exo_c", "noise", "par", "dt"]
     names_out = ["x_next", "c_next", "log", "code", "diag"]
     if "continuous" in K.modes:
         # continuous: RK4 over controller, compensator, observer, attitude filter and truth together
+        x = pre(c)
         k1x, k1c, log, d1, u1 = stage(x, c, ea, noise, par, *extra)
         k2x, k2c, _, d2, _ = stage(x + dt / 2 * k1x, c + dt / 2 * k1c, eb, noise, par, *extra)
         k3x, k3c, _, d3, _ = stage(x + dt / 2 * k2x, c + dt / 2 * k2c, eb, noise, par, *extra)
@@ -404,14 +447,15 @@ def _steps(suffix, K, T, stage, update, held, advance, applied):
         cn = _normalize_c(K, K.c.cat(**{**K.c.split(cn), "u_hold": u1}))   # u_hold: applied at t
         dmin = ca.fmin(ca.fmin(d1, d2), ca.fmin(d3, d4))
         code = _code(dmin, stop_on_slack, xn, cn, log)
-        cont = _expanded(ca.Function("step_continuous" + suffix, [x, c, ea, eb, ec, noise, par, dt, *extra],
+        cont = _expanded(ca.Function("step_continuous" + suffix, [x_in, c, ea, eb, ec, noise, par, dt, *extra],
                                      [xn, cn, log, code, dmin], names_in + extra_names, names_out))
         out += [cont, _chunk("chunk_continuous" + suffix, cont)]
 
     # sampled: optional controller update at t, then RK4 of the truth with the output held
     flags = K.flags.sym(kind=ca.MX)
     T_c = ca.MX.sym("T_c")
-    cu, w8, s1h, R_hat, qqp, cos_delta = update(x, c, ea, noise, par, flags, T_c, *extra)
+    cu, w8, s1h, R_hat, qqp, cos_delta = update(x_in, c, ea, noise, par, flags, T_c, *extra)
+    x = pre(cu)
     h1, f1 = held(x, cu, ea, par, 0)
     h2, f2 = held(x + dt / 2 * h1, cu, eb, par, dt / 2)
     h3, f3 = held(x + dt / 2 * h2, cu, eb, par, dt / 2)
@@ -420,20 +464,23 @@ def _steps(suffix, K, T, stage, update, held, advance, applied):
     cu_next = advance(cu, dt)
     # log at t: the state, the inputs applied from t on, the estimates available at t
     u_applied = applied(cu)
-    log_s = K.log.cat(x=x, q=qqp[0:3], q_dot=qqp[3:6], f_L=f1, psi=qqp[6], u=u_applied,
+    log_s = K.log.cat(x=T.base_x(x), q=qqp[0:3], q_dot=qqp[3:6], f_L=f1, psi=qqp[6], u=u_applied,
                       z_hat=K.c.split(c)["z_hat"], w_8=w8, psi_hat=ca.atan2(R_hat[3], R_hat[0]),
                       **K.extra_log(K.c.split(c)))
+    if log_row is not None:
+        log_s = log_row(log_s, x, ea, par, cu)
     fl_min = ca.fmin(ca.fmin(f1, f2), ca.fmin(f3, f4))
     dmin_s = DIAG.cat(f_L=fl_min, f_R=U.split(u_applied)["f_R"], l=qqp[0], cos_delta=cos_delta, w_8=w8,
                       s1_x_h=s1h)
     code_s = _code(dmin_s, stop_on_slack, xs, cu_next, log_s)
-    samp = _expanded(ca.Function("step_sampled" + suffix, [x, c, ea, eb, ec, noise, par, dt, flags, T_c, *extra],
+    samp = _expanded(ca.Function("step_sampled" + suffix, [x_in, c, ea, eb, ec, noise, par, dt, flags, T_c, *extra],
                                  [xs, cu_next, log_s, code_s, dmin_s], names_in + ["flags", "T_c", *extra_names],
                                  names_out))
     out += [samp, _chunk("chunk_sampled" + suffix, samp)]
     out = sorted(out, key=lambda f: (f.name().startswith("chunk_"), "sampled" in f.name()))  # the order of before
     for f in out:
         STEP_LAYOUTS[f.name()] = {**_port_layouts(K, T), **{name: U for name, _ in K.inputs}}
+    BATCHED.update(f"step_{mode}{suffix}" for mode in T.batch_modes if mode in K.modes)
     return out
 
 

@@ -1,15 +1,15 @@
 /* GENERATED FILE -- DO NOT EDIT.
  * Generated from derivation/step_ext.py by `make generate` (python -m derivation.generate).
- * stamp: 0af82fea6ae798ee (sympy 1.14.0, casadi 3.8.2)
+ * stamp: de013e3e7237ac5e (sympy 1.14.0, casadi 3.8.2)
  * Functions (inputs -> outputs, dense column vectors, doubles):
- *   step_continuous_ext(x[13], c[74], exo_a[75], exo_b[75], exo_c[75], noise[19], par[54], dt[1]) -> (x_next[13], c_next[74], log[65], code[1], diag[6]); 14864 arithmetic ops
- *   step_sampled_ext(x[13], c[74], exo_a[75], exo_b[75], exo_c[75], noise[19], par[54], dt[1], flags[20], T_c[1]) -> (x_next[13], c_next[74], log[65], code[1], diag[6]); 6539 arithmetic ops
- *   chunk_continuous_ext(x[13], c[74], exo_a[3750], exo_b[3750], exo_c[3750], noise[950], par[2700], dt[50]) -> (x_next[650], c_next[3700], log[3250], code[50], diag[300]); composed of the functions above
- *   chunk_sampled_ext(x[13], c[74], exo_a[3750], exo_b[3750], exo_c[3750], noise[950], par[2700], dt[50], flags[1000], T_c[50]) -> (x_next[650], c_next[3700], log[3250], code[50], diag[300]); composed of the functions above
- *   step_continuous_faithful(x[13], c[36], exo_a[75], exo_b[75], exo_c[75], noise[12], par[45], dt[1]) -> (x_next[13], c_next[36], log[34], code[1], diag[6]); 5370 arithmetic ops
- *   step_sampled_faithful(x[13], c[36], exo_a[75], exo_b[75], exo_c[75], noise[12], par[45], dt[1], flags[13], T_c[1]) -> (x_next[13], c_next[36], log[34], code[1], diag[6]); 3423 arithmetic ops
- *   chunk_continuous_faithful(x[13], c[36], exo_a[3750], exo_b[3750], exo_c[3750], noise[600], par[2250], dt[50]) -> (x_next[650], c_next[1800], log[1700], code[50], diag[300]); composed of the functions above
- *   chunk_sampled_faithful(x[13], c[36], exo_a[3750], exo_b[3750], exo_c[3750], noise[600], par[2250], dt[50], flags[650], T_c[50]) -> (x_next[650], c_next[1800], log[1700], code[50], diag[300]); composed of the functions above
+ *   step_continuous_ext(x[13], c[74], exo_a[78], exo_b[78], exo_c[78], noise[19], par[71], dt[1]) -> (x_next[13], c_next[74], log[65], code[1], diag[6]); 14864 arithmetic ops
+ *   step_sampled_ext(x[13], c[74], exo_a[78], exo_b[78], exo_c[78], noise[19], par[71], dt[1], flags[20], T_c[1]) -> (x_next[13], c_next[74], log[65], code[1], diag[6]); 6539 arithmetic ops
+ *   chunk_continuous_ext(x[13], c[74], exo_a[3900], exo_b[3900], exo_c[3900], noise[950], par[3550], dt[50]) -> (x_next[650], c_next[3700], log[3250], code[50], diag[300]); composed of the functions above
+ *   chunk_sampled_ext(x[13], c[74], exo_a[3900], exo_b[3900], exo_c[3900], noise[950], par[3550], dt[50], flags[1000], T_c[50]) -> (x_next[650], c_next[3700], log[3250], code[50], diag[300]); composed of the functions above
+ *   step_continuous_faithful(x[13], c[36], exo_a[78], exo_b[78], exo_c[78], noise[12], par[62], dt[1]) -> (x_next[13], c_next[36], log[34], code[1], diag[6]); 5370 arithmetic ops
+ *   step_sampled_faithful(x[13], c[36], exo_a[78], exo_b[78], exo_c[78], noise[12], par[62], dt[1], flags[13], T_c[1]) -> (x_next[13], c_next[36], log[34], code[1], diag[6]); 3423 arithmetic ops
+ *   chunk_continuous_faithful(x[13], c[36], exo_a[3900], exo_b[3900], exo_c[3900], noise[600], par[3100], dt[50]) -> (x_next[650], c_next[1800], log[1700], code[50], diag[300]); composed of the functions above
+ *   chunk_sampled_faithful(x[13], c[36], exo_a[3900], exo_b[3900], exo_c[3900], noise[600], par[3100], dt[50], flags[650], T_c[50]) -> (x_next[650], c_next[1800], log[1700], code[50], diag[300]); composed of the functions above
  */
 /* How to prefix internal symbols */
 #ifdef CASADI_CODEGEN_PREFIX
@@ -150,16 +150,16 @@ CASADI_SYMBOL_EXPORT int step_ext__casadi_real_size(void) { return (int) sizeof(
 
 static const casadi_int casadi_s0[3] = {13, 1, 1};
 static const casadi_int casadi_s1[3] = {74, 1, 1};
-static const casadi_int casadi_s2[3] = {75, 1, 1};
+static const casadi_int casadi_s2[3] = {78, 1, 1};
 static const casadi_int casadi_s3[3] = {19, 1, 1};
-static const casadi_int casadi_s4[3] = {54, 1, 1};
+static const casadi_int casadi_s4[3] = {71, 1, 1};
 static const casadi_int casadi_s5[3] = {1, 1, 1};
 static const casadi_int casadi_s6[3] = {65, 1, 1};
 static const casadi_int casadi_s7[3] = {6, 1, 1};
 static const casadi_int casadi_s8[3] = {20, 1, 1};
-static const casadi_int casadi_s9[3] = {75, 50, 1};
+static const casadi_int casadi_s9[3] = {78, 50, 1};
 static const casadi_int casadi_s10[3] = {19, 50, 1};
-static const casadi_int casadi_s11[3] = {54, 50, 1};
+static const casadi_int casadi_s11[3] = {71, 50, 1};
 static const casadi_int casadi_s12[3] = {1, 50, 1};
 static const casadi_int casadi_s13[3] = {13, 50, 1};
 static const casadi_int casadi_s14[3] = {74, 50, 1};
@@ -168,17 +168,17 @@ static const casadi_int casadi_s16[3] = {6, 50, 1};
 static const casadi_int casadi_s17[3] = {20, 50, 1};
 static const casadi_int casadi_s18[3] = {36, 1, 1};
 static const casadi_int casadi_s19[3] = {12, 1, 1};
-static const casadi_int casadi_s20[3] = {45, 1, 1};
+static const casadi_int casadi_s20[3] = {62, 1, 1};
 static const casadi_int casadi_s21[3] = {34, 1, 1};
 static const casadi_int casadi_s22[3] = {12, 50, 1};
-static const casadi_int casadi_s23[3] = {45, 50, 1};
+static const casadi_int casadi_s23[3] = {62, 50, 1};
 static const casadi_int casadi_s24[3] = {36, 50, 1};
 static const casadi_int casadi_s25[3] = {34, 50, 1};
 
-static const casadi_real casadi_zeros[3750] = 
+static const casadi_real casadi_zeros[3900] = 
   {0.};
 
-/* step_continuous_ext:(x[13],c[74],exo_a[75],exo_b[75],exo_c[75],noise[19],par[54],dt)->(x_next[13],c_next[74],log[65],code,diag[6]) */
+/* step_continuous_ext:(x[13],c[74],exo_a[78],exo_b[78],exo_c[78],noise[19],par[71],dt)->(x_next[13],c_next[74],log[65],code,diag[6]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -360,7 +360,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a056=(a054*a055);
   a053=(a053-a056);
   a056=0.;
-  a057=arg[6]? arg[6][50] : 0;
+  a057=arg[6]? arg[6][67] : 0;
   a057=(a056<a057);
   a058=arg[6]? arg[6][41] : 0;
   a059=(a058*a020);
@@ -368,7 +368,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a061=(a060-a058);
   a062=(a061*a020);
   a059=(a059+a062);
-  a062=arg[6]? arg[6][52] : 0;
+  a062=arg[6]? arg[6][69] : 0;
   a062=(a056<a062);
   a063=arg[2]? arg[2][0] : 0;
   a064=(a062?a063:0);
@@ -600,10 +600,10 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a107=(a107+a109);
   a109=arg[5]? arg[5][3] : 0;
   a107=(a107+a109);
-  a110=arg[6]? arg[6][45] : 0;
+  a110=arg[6]? arg[6][62] : 0;
   a110=(a056<a110);
   a111=1.0000000000000000e-03;
-  a112=arg[6]? arg[6][46] : 0;
+  a112=arg[6]? arg[6][63] : 0;
   a112=(a056<a112);
   a113=arg[5]? arg[5][12] : 0;
   a086=(a086+a113);
@@ -1244,7 +1244,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a189=(a189/a165);
   a244=arg[2]? arg[2][58] : 0;
   a245=arg[6]? arg[6][31] : 0;
-  a246=arg[6]? arg[6][49] : 0;
+  a246=arg[6]? arg[6][66] : 0;
   a246=(a056<a246);
   a247=arg[1]? arg[1][40] : 0;
   a248=(a188*a247);
@@ -3983,7 +3983,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a373=(a373+a109);
   a068=(a068+a113);
   a068=(a112?a068:0);
-  a489=arg[6]? arg[6][48] : 0;
+  a489=arg[6]? arg[6][65] : 0;
   a485=casadi_sq(a489);
   a382=(a489*a485);
   a382=(a201*a382);
@@ -4027,7 +4027,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a437=(a437/a308);
   a437=(a409?a437:0);
   a409=(!a409);
-  a308=arg[6]? arg[6][47] : 0;
+  a308=arg[6]? arg[6][64] : 0;
   a119=(a119-a121);
   a119=(a308*a119);
   a388=(a005*a119);
@@ -4982,7 +4982,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a203=(a454*a295);
   a474=(a474-a203);
   a203=3.;
-  a490=arg[6]? arg[6][53] : 0;
+  a490=arg[6]? arg[6][70] : 0;
   a374=(a203*a490);
   a018=(a018*a049);
   a013=(a013*a095);
@@ -7113,7 +7113,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a656=(a656*a209);
   a668=(a668-a656);
   a668=(a668/a304);
-  a304=arg[6]? arg[6][51] : 0;
+  a304=arg[6]? arg[6][68] : 0;
   a656=casadi_sq(a304);
   a124=(a163*a656);
   a663=arg[1]? arg[1][44] : 0;
@@ -15764,7 +15764,7 @@ CASADI_SYMBOL_EXPORT int step_continuous_ext_work_bytes(casadi_int *sz_arg, casa
   return 0;
 }
 
-/* step_sampled_ext:(x[13],c[74],exo_a[75],exo_b[75],exo_c[75],noise[19],par[54],dt,flags[20],T_c)->(x_next[13],c_next[74],log[65],code,diag[6]) */
+/* step_sampled_ext:(x[13],c[74],exo_a[78],exo_b[78],exo_c[78],noise[19],par[71],dt,flags[20],T_c)->(x_next[13],c_next[74],log[65],code,diag[6]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -15922,7 +15922,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a054=(a054-a057);
   a057=arg[8]? arg[8][0] : 0;
   a058=0.;
-  a059=arg[6]? arg[6][50] : 0;
+  a059=arg[6]? arg[6][67] : 0;
   a059=(a058<a059);
   a060=arg[6]? arg[6][41] : 0;
   a061=(a060*a021);
@@ -15930,7 +15930,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a063=(a062-a060);
   a064=(a063*a021);
   a061=(a061+a064);
-  a064=arg[6]? arg[6][52] : 0;
+  a064=arg[6]? arg[6][69] : 0;
   a064=(a058<a064);
   a065=arg[2]? arg[2][0] : 0;
   a066=(a064?a065:0);
@@ -16168,10 +16168,10 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a112=arg[1]? arg[1][23] : 0;
   a076=(a076*a112);
   a110=(a110+a076);
-  a076=arg[6]? arg[6][45] : 0;
+  a076=arg[6]? arg[6][62] : 0;
   a076=(a058<a076);
   a112=1.0000000000000000e-03;
-  a113=arg[6]? arg[6][46] : 0;
+  a113=arg[6]? arg[6][63] : 0;
   a113=(a058<a113);
   a114=arg[8]? arg[8][13] : 0;
   a115=arg[5]? arg[5][12] : 0;
@@ -16860,7 +16860,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a190=(a190/a166);
   a241=arg[2]? arg[2][58] : 0;
   a242=arg[6]? arg[6][31] : 0;
-  a243=arg[6]? arg[6][49] : 0;
+  a243=arg[6]? arg[6][66] : 0;
   a243=(a058<a243);
   a244=arg[1]? arg[1][40] : 0;
   a245=(a189*a244);
@@ -21606,7 +21606,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a071=arg[1]? arg[1][36] : 0;
   a076=arg[1]? arg[1][37] : 0;
   a069=3.;
-  a167=arg[6]? arg[6][48] : 0;
+  a167=arg[6]? arg[6][65] : 0;
   a169=(a069*a167);
   a030=(a078-a071);
   a216=(a169*a030);
@@ -21695,7 +21695,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a167=(a250*a115);
   a030=(a030+a167);
   if (res[1]!=0) res[1][38]=a030;
-  a167=arg[6]? arg[6][47] : 0;
+  a167=arg[6]? arg[6][64] : 0;
   a116=(a116-a111);
   a116=(a167*a116);
   a184=(a113?a184:0);
@@ -21799,7 +21799,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a059=(a059-a201);
   a201=(a059+a152);
   a201=(a201/a117);
-  a264=arg[6]? arg[6][51] : 0;
+  a264=arg[6]? arg[6][68] : 0;
   a188=(2.*a264);
   a189=(a254-a245);
   a108=(a188*a189);
@@ -21988,7 +21988,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a264=(a250*a083);
   a117=(a117+a264);
   if (res[1]!=0) res[1][48]=a117;
-  a264=arg[6]? arg[6][53] : 0;
+  a264=arg[6]? arg[6][70] : 0;
   a065=(a069*a264);
   a164=arg[8]? arg[8][14] : 0;
   a019=(a019*a050);
@@ -22895,7 +22895,7 @@ CASADI_SYMBOL_EXPORT int step_sampled_ext_work_bytes(casadi_int *sz_arg, casadi_
   return 0;
 }
 
-/* step_continuous_ext_acc10:(x[13],c[74],exo_a[75x10],exo_b[75x10],exo_c[75x10],noise[19x10],par[54x10],dt[1x10])->(x_next[13x10],c_next[74x10],log[65x10],code[1x10],diag[6x10]) */
+/* step_continuous_ext_acc10:(x[13],c[74],exo_a[78x10],exo_b[78x10],exo_c[78x10],noise[19x10],par[71x10],dt[1x10])->(x_next[13x10],c_next[74x10],log[65x10],code[1x10],diag[6x10]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+5, *w00=w+786, *w01=w+799, w07, *w08=w+873, *w09=w+886, *w10=w+960, w11, *w12=w+1025, *w13=w+1031, w14, *w15=w+1096;
   casadi_real *w16=w+1102, *w17=w+1176, w18, *w19=w+1241, *w20=w+1247, *w21=w+1321, w22, *w23=w+1386, *w24=w+1392, *w25=w+1466, w26, *w27=w+1531;
@@ -22925,11 +22925,11 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w12;
   if (casadi_f0(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w08, 13, res[0]);
-  wr02 = arg[2] ? arg[2]+75 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+75 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+75 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+78 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+78 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+78 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+19 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+54 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+71 : casadi_zeros;
   w07 = arg[7] ? arg[7][1] : 0;
   arg1[0]=w08;
   arg1[1]=w09;
@@ -22946,11 +22946,11 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w15;
   if (casadi_f0(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+13);
-  wr02 = arg[2] ? arg[2]+150 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+150 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+150 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+156 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+156 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+156 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+38 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+108 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+142 : casadi_zeros;
   w07 = arg[7] ? arg[7][2] : 0;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -22967,11 +22967,11 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w19;
   if (casadi_f0(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+26);
-  wr02 = arg[2] ? arg[2]+225 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+225 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+225 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+234 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+234 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+234 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+57 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+162 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+213 : casadi_zeros;
   w07 = arg[7] ? arg[7][3] : 0;
   arg1[0]=w08;
   arg1[1]=w16;
@@ -22988,11 +22988,11 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w23;
   if (casadi_f0(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+39);
-  wr02 = arg[2] ? arg[2]+300 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+300 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+300 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+312 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+312 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+312 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+76 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+216 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+284 : casadi_zeros;
   w07 = arg[7] ? arg[7][4] : 0;
   arg1[0]=w00;
   arg1[1]=w20;
@@ -23009,11 +23009,11 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w27;
   if (casadi_f0(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+52);
-  wr02 = arg[2] ? arg[2]+375 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+375 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+375 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+390 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+390 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+390 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+95 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+270 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+355 : casadi_zeros;
   w07 = arg[7] ? arg[7][5] : 0;
   arg1[0]=w08;
   arg1[1]=w24;
@@ -23030,11 +23030,11 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w31;
   if (casadi_f0(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+65);
-  wr02 = arg[2] ? arg[2]+450 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+450 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+450 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+468 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+468 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+468 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+114 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+324 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+426 : casadi_zeros;
   w07 = arg[7] ? arg[7][6] : 0;
   arg1[0]=w00;
   arg1[1]=w28;
@@ -23051,11 +23051,11 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w35;
   if (casadi_f0(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+78);
-  wr02 = arg[2] ? arg[2]+525 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+525 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+525 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+546 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+546 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+546 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+133 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+378 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+497 : casadi_zeros;
   w07 = arg[7] ? arg[7][7] : 0;
   arg1[0]=w08;
   arg1[1]=w32;
@@ -23072,11 +23072,11 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w39;
   if (casadi_f0(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+91);
-  wr02 = arg[2] ? arg[2]+600 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+600 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+600 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+624 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+624 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+624 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+152 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+432 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+568 : casadi_zeros;
   w07 = arg[7] ? arg[7][8] : 0;
   arg1[0]=w00;
   arg1[1]=w36;
@@ -23093,11 +23093,11 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w43;
   if (casadi_f0(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+104);
-  wr02 = arg[2] ? arg[2]+675 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+675 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+675 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+702 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+702 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+702 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+171 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+486 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+639 : casadi_zeros;
   w07 = arg[7] ? arg[7][9] : 0;
   arg1[0]=w08;
   arg1[1]=w40;
@@ -23157,10 +23157,10 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* chunk_continuous_ext_acc:(x[13],c[74],exo_a[75x50],exo_b[75x50],exo_c[75x50],noise[19x50],par[54x50],dt[1x50])->(x_next[13x50],c_next[74x50],log[65x50],code[1x50],diag[6x50]) */
+/* chunk_continuous_ext_acc:(x[13],c[74],exo_a[78x50],exo_b[78x50],exo_c[78x50],noise[19x50],par[71x50],dt[1x50])->(x_next[13x50],c_next[74x50],log[65x50],code[1x50],diag[6x50]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+5, *w00=w+2571, *w01=w+2584, *w08=w+2658, *w09=w+2788, *w10=w+3528, *w11=w+4178, *w12=w+4188, *w13=w+4248, *w14=w+4988, *w15=w+5638, *w16=w+5648;
-  casadi_real *w17=w+5708, *w18=w+6448, *w19=w+7098, *w20=w+7108, *w21=w+7168, *w22=w+7908, *w23=w+8558, *w24=w+8568, *w25=w+8628, *w26=w+9368, *w27=w+10018, *w28=w+10028;
+  casadi_real **res1=res+5, *w00=w+2597, *w01=w+2610, *w08=w+2684, *w09=w+2814, *w10=w+3554, *w11=w+4204, *w12=w+4214, *w13=w+4274, *w14=w+5014, *w15=w+5664, *w16=w+5674;
+  casadi_real *w17=w+5734, *w18=w+6474, *w19=w+7124, *w20=w+7134, *w21=w+7194, *w22=w+7934, *w23=w+8584, *w24=w+8594, *w25=w+8654, *w26=w+9394, *w27=w+10044, *w28=w+10054;
   const casadi_real **arg1=arg+8, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07;
   wr00 = arg[0] ? arg[0] : casadi_zeros;
   wr01 = arg[1] ? arg[1] : casadi_zeros;
@@ -23187,11 +23187,11 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_copy(w08, 130, res[0]);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w09+666, 74, w01);
-  wr02 = arg[2] ? arg[2]+750 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+750 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+750 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+780 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+780 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+780 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+190 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+540 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+710 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+10 : casadi_zeros;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -23210,11 +23210,11 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]) casadi_copy(w08, 130, res[0]+130);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w13+666, 74, w01);
-  wr02 = arg[2] ? arg[2]+1500 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+1500 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+1500 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+1560 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+1560 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+1560 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+380 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+1080 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+1420 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+20 : casadi_zeros;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -23233,11 +23233,11 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]) casadi_copy(w08, 130, res[0]+260);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w17+666, 74, w01);
-  wr02 = arg[2] ? arg[2]+2250 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+2250 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+2250 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+2340 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+2340 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+2340 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+570 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+1620 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+2130 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+30 : casadi_zeros;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -23256,11 +23256,11 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]) casadi_copy(w08, 130, res[0]+390);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w21+666, 74, w01);
-  wr02 = arg[2] ? arg[2]+3000 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+3000 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+3000 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+3120 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+3120 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+3120 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+760 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+2160 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+2840 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+40 : casadi_zeros;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -23300,9 +23300,9 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* chunk_continuous_ext:(x[13],c[74],exo_a[75x50],exo_b[75x50],exo_c[75x50],noise[19x50],par[54x50],dt[1x50])->(x_next[13x50],c_next[74x50],log[65x50],code[1x50],diag[6x50]) */
+/* chunk_continuous_ext:(x[13],c[74],exo_a[78x50],exo_b[78x50],exo_c[78x50],noise[19x50],par[71x50],dt[1x50])->(x_next[13x50],c_next[74x50],log[65x50],code[1x50],diag[6x50]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+5, *w08=w+13078, *w09=w+13728, *w10=w+17428, *w11=w+20678, *w12=w+20728;
+  casadi_real **res1=res+5, *w08=w+13364, *w09=w+14014, *w10=w+17714, *w11=w+20964, *w12=w+21014;
   const casadi_real **arg1=arg+8, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07;
   wr00 = arg[0] ? arg[0] : casadi_zeros;
   wr01 = arg[1] ? arg[1] : casadi_zeros;
@@ -23415,7 +23415,7 @@ CASADI_SYMBOL_EXPORT int chunk_continuous_ext_work(casadi_int *sz_arg, casadi_in
   if (sz_arg) *sz_arg = 32;
   if (sz_res) *sz_res = 20;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 21028;
+  if (sz_w) *sz_w = 21314;
   return 0;
 }
 
@@ -23423,11 +23423,11 @@ CASADI_SYMBOL_EXPORT int chunk_continuous_ext_work_bytes(casadi_int *sz_arg, cas
   if (sz_arg) *sz_arg = 32*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 20*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 21028*sizeof(casadi_real);
+  if (sz_w) *sz_w = 21314*sizeof(casadi_real);
   return 0;
 }
 
-/* step_sampled_ext_acc10:(x[13],c[74],exo_a[75x10],exo_b[75x10],exo_c[75x10],noise[19x10],par[54x10],dt[1x10],flags[20x10],T_c[1x10])->(x_next[13x10],c_next[74x10],log[65x10],code[1x10],diag[6x10]) */
+/* step_sampled_ext_acc10:(x[13],c[74],exo_a[78x10],exo_b[78x10],exo_c[78x10],noise[19x10],par[71x10],dt[1x10],flags[20x10],T_c[1x10])->(x_next[13x10],c_next[74x10],log[65x10],code[1x10],diag[6x10]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+5, *w00=w+492, *w01=w+505, w07, w09, *w10=w+579, *w11=w+592, *w12=w+666, w13, *w14=w+731, *w15=w+737, w16;
   casadi_real *w17=w+802, *w18=w+808, *w19=w+882, w20, *w21=w+947, *w22=w+953, *w23=w+1027, w24, *w25=w+1092, *w26=w+1098, *w27=w+1172, w28;
@@ -23461,11 +23461,11 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w14;
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w10, 13, res[0]);
-  wr02 = arg[2] ? arg[2]+75 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+75 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+75 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+78 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+78 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+78 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+19 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+54 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+71 : casadi_zeros;
   w07 = arg[7] ? arg[7][1] : 0;
   wr08 = arg[8] ? arg[8]+20 : casadi_zeros;
   w09 = arg[9] ? arg[9][1] : 0;
@@ -23486,11 +23486,11 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w17;
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+13);
-  wr02 = arg[2] ? arg[2]+150 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+150 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+150 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+156 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+156 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+156 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+38 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+108 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+142 : casadi_zeros;
   w07 = arg[7] ? arg[7][2] : 0;
   wr08 = arg[8] ? arg[8]+40 : casadi_zeros;
   w09 = arg[9] ? arg[9][2] : 0;
@@ -23511,11 +23511,11 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w21;
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w10, 13, res[0]+26);
-  wr02 = arg[2] ? arg[2]+225 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+225 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+225 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+234 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+234 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+234 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+57 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+162 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+213 : casadi_zeros;
   w07 = arg[7] ? arg[7][3] : 0;
   wr08 = arg[8] ? arg[8]+60 : casadi_zeros;
   w09 = arg[9] ? arg[9][3] : 0;
@@ -23536,11 +23536,11 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w25;
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+39);
-  wr02 = arg[2] ? arg[2]+300 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+300 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+300 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+312 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+312 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+312 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+76 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+216 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+284 : casadi_zeros;
   w07 = arg[7] ? arg[7][4] : 0;
   wr08 = arg[8] ? arg[8]+80 : casadi_zeros;
   w09 = arg[9] ? arg[9][4] : 0;
@@ -23561,11 +23561,11 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w29;
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w10, 13, res[0]+52);
-  wr02 = arg[2] ? arg[2]+375 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+375 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+375 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+390 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+390 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+390 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+95 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+270 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+355 : casadi_zeros;
   w07 = arg[7] ? arg[7][5] : 0;
   wr08 = arg[8] ? arg[8]+100 : casadi_zeros;
   w09 = arg[9] ? arg[9][5] : 0;
@@ -23586,11 +23586,11 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w33;
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+65);
-  wr02 = arg[2] ? arg[2]+450 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+450 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+450 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+468 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+468 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+468 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+114 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+324 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+426 : casadi_zeros;
   w07 = arg[7] ? arg[7][6] : 0;
   wr08 = arg[8] ? arg[8]+120 : casadi_zeros;
   w09 = arg[9] ? arg[9][6] : 0;
@@ -23611,11 +23611,11 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w37;
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w10, 13, res[0]+78);
-  wr02 = arg[2] ? arg[2]+525 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+525 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+525 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+546 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+546 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+546 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+133 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+378 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+497 : casadi_zeros;
   w07 = arg[7] ? arg[7][7] : 0;
   wr08 = arg[8] ? arg[8]+140 : casadi_zeros;
   w09 = arg[9] ? arg[9][7] : 0;
@@ -23636,11 +23636,11 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w41;
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+91);
-  wr02 = arg[2] ? arg[2]+600 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+600 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+600 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+624 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+624 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+624 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+152 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+432 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+568 : casadi_zeros;
   w07 = arg[7] ? arg[7][8] : 0;
   wr08 = arg[8] ? arg[8]+160 : casadi_zeros;
   w09 = arg[9] ? arg[9][8] : 0;
@@ -23661,11 +23661,11 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[4]=w45;
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w10, 13, res[0]+104);
-  wr02 = arg[2] ? arg[2]+675 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+675 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+675 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+702 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+702 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+702 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+171 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+486 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+639 : casadi_zeros;
   w07 = arg[7] ? arg[7][9] : 0;
   wr08 = arg[8] ? arg[8]+180 : casadi_zeros;
   w09 = arg[9] ? arg[9][9] : 0;
@@ -23729,10 +23729,10 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* chunk_sampled_ext_acc:(x[13],c[74],exo_a[75x50],exo_b[75x50],exo_c[75x50],noise[19x50],par[54x50],dt[1x50],flags[20x50],T_c[1x50])->(x_next[13x50],c_next[74x50],log[65x50],code[1x50],diag[6x50]) */
+/* chunk_sampled_ext_acc:(x[13],c[74],exo_a[78x50],exo_b[78x50],exo_c[78x50],noise[19x50],par[71x50],dt[1x50],flags[20x50],T_c[1x50])->(x_next[13x50],c_next[74x50],log[65x50],code[1x50],diag[6x50]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+5, *w00=w+2298, *w01=w+2311, *w10=w+2385, *w11=w+2515, *w12=w+3255, *w13=w+3905, *w14=w+3915, *w15=w+3975, *w16=w+4715, *w17=w+5365, *w18=w+5375;
-  casadi_real *w19=w+5435, *w20=w+6175, *w21=w+6825, *w22=w+6835, *w23=w+6895, *w24=w+7635, *w25=w+8285, *w26=w+8295, *w27=w+8355, *w28=w+9095, *w29=w+9745, *w30=w+9755;
+  casadi_real **res1=res+5, *w00=w+2324, *w01=w+2337, *w10=w+2411, *w11=w+2541, *w12=w+3281, *w13=w+3931, *w14=w+3941, *w15=w+4001, *w16=w+4741, *w17=w+5391, *w18=w+5401;
+  casadi_real *w19=w+5461, *w20=w+6201, *w21=w+6851, *w22=w+6861, *w23=w+6921, *w24=w+7661, *w25=w+8311, *w26=w+8321, *w27=w+8381, *w28=w+9121, *w29=w+9771, *w30=w+9781;
   const casadi_real **arg1=arg+10, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07, *wr08, *wr09;
   wr00 = arg[0] ? arg[0] : casadi_zeros;
   wr01 = arg[1] ? arg[1] : casadi_zeros;
@@ -23763,11 +23763,11 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_copy(w10, 130, res[0]);
   casadi_copy(w10+117, 13, w00);
   casadi_copy(w11+666, 74, w01);
-  wr02 = arg[2] ? arg[2]+750 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+750 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+750 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+780 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+780 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+780 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+190 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+540 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+710 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+10 : casadi_zeros;
   wr08 = arg[8] ? arg[8]+200 : casadi_zeros;
   wr09 = arg[9] ? arg[9]+10 : casadi_zeros;
@@ -23790,11 +23790,11 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]) casadi_copy(w10, 130, res[0]+130);
   casadi_copy(w10+117, 13, w00);
   casadi_copy(w15+666, 74, w01);
-  wr02 = arg[2] ? arg[2]+1500 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+1500 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+1500 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+1560 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+1560 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+1560 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+380 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+1080 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+1420 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+20 : casadi_zeros;
   wr08 = arg[8] ? arg[8]+400 : casadi_zeros;
   wr09 = arg[9] ? arg[9]+20 : casadi_zeros;
@@ -23817,11 +23817,11 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]) casadi_copy(w10, 130, res[0]+260);
   casadi_copy(w10+117, 13, w00);
   casadi_copy(w19+666, 74, w01);
-  wr02 = arg[2] ? arg[2]+2250 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+2250 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+2250 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+2340 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+2340 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+2340 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+570 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+1620 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+2130 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+30 : casadi_zeros;
   wr08 = arg[8] ? arg[8]+600 : casadi_zeros;
   wr09 = arg[9] ? arg[9]+30 : casadi_zeros;
@@ -23844,11 +23844,11 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]) casadi_copy(w10, 130, res[0]+390);
   casadi_copy(w10+117, 13, w00);
   casadi_copy(w23+666, 74, w01);
-  wr02 = arg[2] ? arg[2]+3000 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+3000 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+3000 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+3120 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+3120 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+3120 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+760 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+2160 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+2840 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+40 : casadi_zeros;
   wr08 = arg[8] ? arg[8]+800 : casadi_zeros;
   wr09 = arg[9] ? arg[9]+40 : casadi_zeros;
@@ -23892,9 +23892,9 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* chunk_sampled_ext:(x[13],c[74],exo_a[75x50],exo_b[75x50],exo_c[75x50],noise[19x50],par[54x50],dt[1x50],flags[20x50],T_c[1x50])->(x_next[13x50],c_next[74x50],log[65x50],code[1x50],diag[6x50]) */
+/* chunk_sampled_ext:(x[13],c[74],exo_a[78x50],exo_b[78x50],exo_c[78x50],noise[19x50],par[71x50],dt[1x50],flags[20x50],T_c[1x50])->(x_next[13x50],c_next[74x50],log[65x50],code[1x50],diag[6x50]) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+5, *w10=w+13015, *w11=w+13665, *w12=w+17365, *w13=w+20615, *w14=w+20665;
+  casadi_real **res1=res+5, *w10=w+13301, *w11=w+13951, *w12=w+17651, *w13=w+20901, *w14=w+20951;
   const casadi_real **arg1=arg+10, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07, *wr08, *wr09;
   wr00 = arg[0] ? arg[0] : casadi_zeros;
   wr01 = arg[1] ? arg[1] : casadi_zeros;
@@ -24015,7 +24015,7 @@ CASADI_SYMBOL_EXPORT int chunk_sampled_ext_work(casadi_int *sz_arg, casadi_int* 
   if (sz_arg) *sz_arg = 40;
   if (sz_res) *sz_res = 20;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 20965;
+  if (sz_w) *sz_w = 21251;
   return 0;
 }
 
@@ -24023,11 +24023,11 @@ CASADI_SYMBOL_EXPORT int chunk_sampled_ext_work_bytes(casadi_int *sz_arg, casadi
   if (sz_arg) *sz_arg = 40*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 20*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 20965*sizeof(casadi_real);
+  if (sz_w) *sz_w = 21251*sizeof(casadi_real);
   return 0;
 }
 
-/* step_continuous_faithful:(x[13],c[36],exo_a[75],exo_b[75],exo_c[75],noise[12],par[45],dt)->(x_next[13],c_next[36],log[34],code,diag[6]) */
+/* step_continuous_faithful:(x[13],c[36],exo_a[78],exo_b[78],exo_c[78],noise[12],par[62],dt)->(x_next[13],c_next[36],log[34],code,diag[6]) */
 static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -29882,7 +29882,7 @@ CASADI_SYMBOL_EXPORT int step_continuous_faithful_work_bytes(casadi_int *sz_arg,
   return 0;
 }
 
-/* step_sampled_faithful:(x[13],c[36],exo_a[75],exo_b[75],exo_c[75],noise[12],par[45],dt,flags[13],T_c)->(x_next[13],c_next[36],log[34],code,diag[6]) */
+/* step_sampled_faithful:(x[13],c[36],exo_a[78],exo_b[78],exo_c[78],noise[12],par[62],dt,flags[13],T_c)->(x_next[13],c_next[36],log[34],code,diag[6]) */
 static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -33713,7 +33713,7 @@ CASADI_SYMBOL_EXPORT int step_sampled_faithful_work_bytes(casadi_int *sz_arg, ca
   return 0;
 }
 
-/* step_continuous_faithful_acc10:(x[13],c[36],exo_a[75x10],exo_b[75x10],exo_c[75x10],noise[12x10],par[45x10],dt[1x10])->(x_next[13x10],c_next[36x10],log[34x10],code[1x10],diag[6x10]) */
+/* step_continuous_faithful_acc10:(x[13],c[36],exo_a[78x10],exo_b[78x10],exo_c[78x10],noise[12x10],par[62x10],dt[1x10])->(x_next[13x10],c_next[36x10],log[34x10],code[1x10],diag[6x10]) */
 static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+5, *w00=w+338, *w01=w+351, w07, *w08=w+387, *w09=w+400, *w10=w+436, w11, *w12=w+470, *w13=w+476, w14, *w15=w+510;
   casadi_real *w16=w+516, *w17=w+552, w18, *w19=w+586, *w20=w+592, *w21=w+628, w22, *w23=w+662, *w24=w+668, *w25=w+704, w26, *w27=w+738;
@@ -33743,11 +33743,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w12;
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w08, 13, res[0]);
-  wr02 = arg[2] ? arg[2]+75 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+75 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+75 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+78 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+78 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+78 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+12 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+45 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+62 : casadi_zeros;
   w07 = arg[7] ? arg[7][1] : 0;
   arg1[0]=w08;
   arg1[1]=w09;
@@ -33764,11 +33764,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w15;
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+13);
-  wr02 = arg[2] ? arg[2]+150 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+150 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+150 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+156 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+156 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+156 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+24 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+90 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+124 : casadi_zeros;
   w07 = arg[7] ? arg[7][2] : 0;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -33785,11 +33785,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w19;
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+26);
-  wr02 = arg[2] ? arg[2]+225 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+225 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+225 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+234 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+234 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+234 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+36 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+135 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+186 : casadi_zeros;
   w07 = arg[7] ? arg[7][3] : 0;
   arg1[0]=w08;
   arg1[1]=w16;
@@ -33806,11 +33806,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w23;
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+39);
-  wr02 = arg[2] ? arg[2]+300 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+300 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+300 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+312 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+312 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+312 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+48 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+180 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+248 : casadi_zeros;
   w07 = arg[7] ? arg[7][4] : 0;
   arg1[0]=w00;
   arg1[1]=w20;
@@ -33827,11 +33827,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w27;
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+52);
-  wr02 = arg[2] ? arg[2]+375 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+375 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+375 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+390 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+390 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+390 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+60 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+225 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+310 : casadi_zeros;
   w07 = arg[7] ? arg[7][5] : 0;
   arg1[0]=w08;
   arg1[1]=w24;
@@ -33848,11 +33848,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w31;
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+65);
-  wr02 = arg[2] ? arg[2]+450 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+450 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+450 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+468 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+468 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+468 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+72 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+270 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+372 : casadi_zeros;
   w07 = arg[7] ? arg[7][6] : 0;
   arg1[0]=w00;
   arg1[1]=w28;
@@ -33869,11 +33869,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w35;
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+78);
-  wr02 = arg[2] ? arg[2]+525 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+525 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+525 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+546 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+546 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+546 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+84 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+315 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+434 : casadi_zeros;
   w07 = arg[7] ? arg[7][7] : 0;
   arg1[0]=w08;
   arg1[1]=w32;
@@ -33890,11 +33890,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w39;
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+91);
-  wr02 = arg[2] ? arg[2]+600 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+600 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+600 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+624 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+624 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+624 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+96 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+360 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+496 : casadi_zeros;
   w07 = arg[7] ? arg[7][8] : 0;
   arg1[0]=w00;
   arg1[1]=w36;
@@ -33911,11 +33911,11 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w43;
   if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+104);
-  wr02 = arg[2] ? arg[2]+675 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+675 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+675 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+702 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+702 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+702 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+108 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+405 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+558 : casadi_zeros;
   w07 = arg[7] ? arg[7][9] : 0;
   arg1[0]=w08;
   arg1[1]=w40;
@@ -33975,10 +33975,10 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_continuous_faithful_acc:(x[13],c[36],exo_a[75x50],exo_b[75x50],exo_c[75x50],noise[12x50],par[45x50],dt[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
+/* chunk_continuous_faithful_acc:(x[13],c[36],exo_a[78x50],exo_b[78x50],exo_c[78x50],noise[12x50],par[62x50],dt[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
 static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+5, *w00=w+1417, *w01=w+1430, *w08=w+1466, *w09=w+1596, *w10=w+1956, *w11=w+2296, *w12=w+2306, *w13=w+2366, *w14=w+2726, *w15=w+3066, *w16=w+3076;
-  casadi_real *w17=w+3136, *w18=w+3496, *w19=w+3836, *w20=w+3846, *w21=w+3906, *w22=w+4266, *w23=w+4606, *w24=w+4616, *w25=w+4676, *w26=w+5036, *w27=w+5376, *w28=w+5386;
+  casadi_real **res1=res+5, *w00=w+1443, *w01=w+1456, *w08=w+1492, *w09=w+1622, *w10=w+1982, *w11=w+2322, *w12=w+2332, *w13=w+2392, *w14=w+2752, *w15=w+3092, *w16=w+3102;
+  casadi_real *w17=w+3162, *w18=w+3522, *w19=w+3862, *w20=w+3872, *w21=w+3932, *w22=w+4292, *w23=w+4632, *w24=w+4642, *w25=w+4702, *w26=w+5062, *w27=w+5402, *w28=w+5412;
   const casadi_real **arg1=arg+8, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07;
   wr00 = arg[0] ? arg[0] : casadi_zeros;
   wr01 = arg[1] ? arg[1] : casadi_zeros;
@@ -34005,11 +34005,11 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_copy(w08, 130, res[0]);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w09+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+750 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+750 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+750 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+780 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+780 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+780 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+120 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+450 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+620 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+10 : casadi_zeros;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -34028,11 +34028,11 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]) casadi_copy(w08, 130, res[0]+130);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w13+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+1500 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+1500 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+1500 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+1560 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+1560 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+1560 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+240 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+900 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+1240 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+20 : casadi_zeros;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -34051,11 +34051,11 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]) casadi_copy(w08, 130, res[0]+260);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w17+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+2250 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+2250 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+2250 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+2340 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+2340 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+2340 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+360 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+1350 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+1860 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+30 : casadi_zeros;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -34074,11 +34074,11 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]) casadi_copy(w08, 130, res[0]+390);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w21+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+3000 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+3000 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+3000 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+3120 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+3120 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+3120 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+480 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+1800 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+2480 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+40 : casadi_zeros;
   arg1[0]=w00;
   arg1[1]=w01;
@@ -34118,9 +34118,9 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_continuous_faithful:(x[13],c[36],exo_a[75x50],exo_b[75x50],exo_c[75x50],noise[12x50],par[45x50],dt[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
+/* chunk_continuous_faithful:(x[13],c[36],exo_a[78x50],exo_b[78x50],exo_c[78x50],noise[12x50],par[62x50],dt[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
 static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+5, *w08=w+8276, *w09=w+8926, *w10=w+10726, *w11=w+12426, *w12=w+12476;
+  casadi_real **res1=res+5, *w08=w+8562, *w09=w+9212, *w10=w+11012, *w11=w+12712, *w12=w+12762;
   const casadi_real **arg1=arg+8, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07;
   wr00 = arg[0] ? arg[0] : casadi_zeros;
   wr01 = arg[1] ? arg[1] : casadi_zeros;
@@ -34233,7 +34233,7 @@ CASADI_SYMBOL_EXPORT int chunk_continuous_faithful_work(casadi_int *sz_arg, casa
   if (sz_arg) *sz_arg = 32;
   if (sz_res) *sz_res = 20;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 12776;
+  if (sz_w) *sz_w = 13062;
   return 0;
 }
 
@@ -34241,11 +34241,11 @@ CASADI_SYMBOL_EXPORT int chunk_continuous_faithful_work_bytes(casadi_int *sz_arg
   if (sz_arg) *sz_arg = 32*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 20*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 12776*sizeof(casadi_real);
+  if (sz_w) *sz_w = 13062*sizeof(casadi_real);
   return 0;
 }
 
-/* step_sampled_faithful_acc10:(x[13],c[36],exo_a[75x10],exo_b[75x10],exo_c[75x10],noise[12x10],par[45x10],dt[1x10],flags[13x10],T_c[1x10])->(x_next[13x10],c_next[36x10],log[34x10],code[1x10],diag[6x10]) */
+/* step_sampled_faithful_acc10:(x[13],c[36],exo_a[78x10],exo_b[78x10],exo_c[78x10],noise[12x10],par[62x10],dt[1x10],flags[13x10],T_c[1x10])->(x_next[13x10],c_next[36x10],log[34x10],code[1x10],diag[6x10]) */
 static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+5, *w00=w+185, *w01=w+198, w07, *w08=w+234, w09, *w10=w+247, *w11=w+260, *w12=w+296, w13, *w14=w+330, *w15=w+336;
   casadi_real w16, *w17=w+370, *w18=w+376, *w19=w+412, w20, *w21=w+446, *w22=w+452, *w23=w+488, w24, *w25=w+522, *w26=w+528, *w27=w+564;
@@ -34279,11 +34279,11 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w14;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w10, 13, res[0]);
-  wr02 = arg[2] ? arg[2]+75 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+75 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+75 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+78 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+78 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+78 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+12 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+45 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+62 : casadi_zeros;
   w07 = arg[7] ? arg[7][1] : 0;
   wr00 = arg[8] ? arg[8]+13 : casadi_zeros;
   w09 = arg[9] ? arg[9][1] : 0;
@@ -34304,11 +34304,11 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w17;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+13);
-  wr02 = arg[2] ? arg[2]+150 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+150 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+150 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+156 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+156 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+156 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+24 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+90 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+124 : casadi_zeros;
   w07 = arg[7] ? arg[7][2] : 0;
   wr10 = arg[8] ? arg[8]+26 : casadi_zeros;
   w09 = arg[9] ? arg[9][2] : 0;
@@ -34329,11 +34329,11 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w21;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+26);
-  wr02 = arg[2] ? arg[2]+225 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+225 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+225 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+234 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+234 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+234 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+36 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+135 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+186 : casadi_zeros;
   w07 = arg[7] ? arg[7][3] : 0;
   wr08 = arg[8] ? arg[8]+39 : casadi_zeros;
   w09 = arg[9] ? arg[9][3] : 0;
@@ -34354,11 +34354,11 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w25;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w10, 13, res[0]+39);
-  wr02 = arg[2] ? arg[2]+300 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+300 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+300 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+312 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+312 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+312 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+48 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+180 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+248 : casadi_zeros;
   w07 = arg[7] ? arg[7][4] : 0;
   wr00 = arg[8] ? arg[8]+52 : casadi_zeros;
   w09 = arg[9] ? arg[9][4] : 0;
@@ -34379,11 +34379,11 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w29;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+52);
-  wr02 = arg[2] ? arg[2]+375 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+375 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+375 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+390 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+390 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+390 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+60 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+225 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+310 : casadi_zeros;
   w07 = arg[7] ? arg[7][5] : 0;
   wr10 = arg[8] ? arg[8]+65 : casadi_zeros;
   w09 = arg[9] ? arg[9][5] : 0;
@@ -34404,11 +34404,11 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w33;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+65);
-  wr02 = arg[2] ? arg[2]+450 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+450 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+450 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+468 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+468 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+468 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+72 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+270 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+372 : casadi_zeros;
   w07 = arg[7] ? arg[7][6] : 0;
   wr08 = arg[8] ? arg[8]+78 : casadi_zeros;
   w09 = arg[9] ? arg[9][6] : 0;
@@ -34429,11 +34429,11 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w37;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w10, 13, res[0]+78);
-  wr02 = arg[2] ? arg[2]+525 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+525 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+525 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+546 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+546 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+546 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+84 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+315 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+434 : casadi_zeros;
   w07 = arg[7] ? arg[7][7] : 0;
   wr00 = arg[8] ? arg[8]+91 : casadi_zeros;
   w09 = arg[9] ? arg[9][7] : 0;
@@ -34454,11 +34454,11 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w41;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w08, 13, res[0]+91);
-  wr02 = arg[2] ? arg[2]+600 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+600 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+600 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+624 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+624 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+624 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+96 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+360 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+496 : casadi_zeros;
   w07 = arg[7] ? arg[7][8] : 0;
   wr10 = arg[8] ? arg[8]+104 : casadi_zeros;
   w09 = arg[9] ? arg[9][8] : 0;
@@ -34479,11 +34479,11 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   res1[4]=w45;
   if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w00, 13, res[0]+104);
-  wr02 = arg[2] ? arg[2]+675 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+675 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+675 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+702 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+702 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+702 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+108 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+405 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+558 : casadi_zeros;
   w07 = arg[7] ? arg[7][9] : 0;
   wr08 = arg[8] ? arg[8]+117 : casadi_zeros;
   w09 = arg[9] ? arg[9][9] : 0;
@@ -34547,11 +34547,11 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_sampled_faithful_acc:(x[13],c[36],exo_a[75x50],exo_b[75x50],exo_c[75x50],noise[12x50],par[45x50],dt[1x50],flags[13x50],T_c[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
+/* chunk_sampled_faithful_acc:(x[13],c[36],exo_a[78x50],exo_b[78x50],exo_c[78x50],noise[12x50],par[62x50],dt[1x50],flags[13x50],T_c[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
 static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+5, *w00=w+1278, *w01=w+1291, *w08=w+1327, *w10=w+1457, *w11=w+1587, *w12=w+1947, *w13=w+2287, *w14=w+2297, *w15=w+2357, *w16=w+2717, *w17=w+3057;
-  casadi_real *w18=w+3067, *w19=w+3127, *w20=w+3487, *w21=w+3827, *w22=w+3837, *w23=w+3897, *w24=w+4257, *w25=w+4597, *w26=w+4607, *w27=w+4667, *w28=w+5027, *w29=w+5367;
-  casadi_real *w30=w+5377;
+  casadi_real **res1=res+5, *w00=w+1304, *w01=w+1317, *w08=w+1353, *w10=w+1483, *w11=w+1613, *w12=w+1973, *w13=w+2313, *w14=w+2323, *w15=w+2383, *w16=w+2743, *w17=w+3083;
+  casadi_real *w18=w+3093, *w19=w+3153, *w20=w+3513, *w21=w+3853, *w22=w+3863, *w23=w+3923, *w24=w+4283, *w25=w+4623, *w26=w+4633, *w27=w+4693, *w28=w+5053, *w29=w+5393;
+  casadi_real *w30=w+5403;
   const casadi_real **arg1=arg+10, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07, *wr08, *wr09, *wr10;
   wr00 = arg[0] ? arg[0] : casadi_zeros;
   wr01 = arg[1] ? arg[1] : casadi_zeros;
@@ -34582,11 +34582,11 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   casadi_copy(w10, 130, res[0]);
   casadi_copy(w10+117, 13, w00);
   casadi_copy(w11+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+750 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+750 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+750 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+780 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+780 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+780 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+120 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+450 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+620 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+10 : casadi_zeros;
   wr10 = arg[8] ? arg[8]+130 : casadi_zeros;
   wr09 = arg[9] ? arg[9]+10 : casadi_zeros;
@@ -34609,11 +34609,11 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]) casadi_copy(w08, 130, res[0]+130);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w15+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+1500 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+1500 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+1500 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+1560 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+1560 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+1560 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+240 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+900 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+1240 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+20 : casadi_zeros;
   wr08 = arg[8] ? arg[8]+260 : casadi_zeros;
   wr09 = arg[9] ? arg[9]+20 : casadi_zeros;
@@ -34636,11 +34636,11 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]) casadi_copy(w10, 130, res[0]+260);
   casadi_copy(w10+117, 13, w00);
   casadi_copy(w19+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+2250 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+2250 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+2250 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+2340 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+2340 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+2340 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+360 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+1350 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+1860 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+30 : casadi_zeros;
   wr10 = arg[8] ? arg[8]+390 : casadi_zeros;
   wr09 = arg[9] ? arg[9]+30 : casadi_zeros;
@@ -34663,11 +34663,11 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   if (res[0]) casadi_copy(w08, 130, res[0]+390);
   casadi_copy(w08+117, 13, w00);
   casadi_copy(w23+324, 36, w01);
-  wr02 = arg[2] ? arg[2]+3000 : casadi_zeros;
-  wr03 = arg[3] ? arg[3]+3000 : casadi_zeros;
-  wr04 = arg[4] ? arg[4]+3000 : casadi_zeros;
+  wr02 = arg[2] ? arg[2]+3120 : casadi_zeros;
+  wr03 = arg[3] ? arg[3]+3120 : casadi_zeros;
+  wr04 = arg[4] ? arg[4]+3120 : casadi_zeros;
   wr05 = arg[5] ? arg[5]+480 : casadi_zeros;
-  wr06 = arg[6] ? arg[6]+1800 : casadi_zeros;
+  wr06 = arg[6] ? arg[6]+2480 : casadi_zeros;
   wr07 = arg[7] ? arg[7]+40 : casadi_zeros;
   wr08 = arg[8] ? arg[8]+520 : casadi_zeros;
   wr09 = arg[9] ? arg[9]+40 : casadi_zeros;
@@ -34711,9 +34711,9 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
   return 0;
 }
 
-/* chunk_sampled_faithful:(x[13],c[36],exo_a[75x50],exo_b[75x50],exo_c[75x50],noise[12x50],par[45x50],dt[1x50],flags[13x50],T_c[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
+/* chunk_sampled_faithful:(x[13],c[36],exo_a[78x50],exo_b[78x50],exo_c[78x50],noise[12x50],par[62x50],dt[1x50],flags[13x50],T_c[1x50])->(x_next[13x50],c_next[36x50],log[34x50],code[1x50],diag[6x50]) */
 static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+5, *w10=w+8277, *w11=w+8927, *w12=w+10727, *w13=w+12427, *w14=w+12477;
+  casadi_real **res1=res+5, *w10=w+8563, *w11=w+9213, *w12=w+11013, *w13=w+12713, *w14=w+12763;
   const casadi_real **arg1=arg+10, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07, *wr08, *wr09;
   wr00 = arg[0] ? arg[0] : casadi_zeros;
   wr01 = arg[1] ? arg[1] : casadi_zeros;
@@ -34834,7 +34834,7 @@ CASADI_SYMBOL_EXPORT int chunk_sampled_faithful_work(casadi_int *sz_arg, casadi_
   if (sz_arg) *sz_arg = 40;
   if (sz_res) *sz_res = 20;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 12777;
+  if (sz_w) *sz_w = 13063;
   return 0;
 }
 
@@ -34842,7 +34842,7 @@ CASADI_SYMBOL_EXPORT int chunk_sampled_faithful_work_bytes(casadi_int *sz_arg, c
   if (sz_arg) *sz_arg = 40*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 20*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 12777*sizeof(casadi_real);
+  if (sz_w) *sz_w = 13063*sizeof(casadi_real);
   return 0;
 }
 

@@ -17,11 +17,11 @@ import sys
 import threading
 
 from ..version import __version__
-from . import animate, cases, config, export, run, sweep
+from . import animate, cases, config, export, robustness, run, sweep
 from .common import PROG, fail
 
 SUBCOMMANDS = (run.add_parser, config.add_parser, cases.add_parser, sweep.add_parser, export.add_parser,
-               animate.add_parser)
+               animate.add_parser, robustness.add_parser)
 
 
 def build_parser() -> argparse.ArgumentParser:

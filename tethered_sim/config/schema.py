@@ -102,14 +102,19 @@ def _check_delegated(section: str, value, factory) -> None:
 
 
 _POSITIVE = (
-    "vehicle.m_R", "vehicle.J_R", "winch.r_W", "winch.J_W", "environment.g", "truth.*",
+    "vehicle.m_R", "vehicle.J_R", "winch.r_W", "winch.J_W", "environment.g", "truth.*_scale",
+    "truth.tether.ea", "truth.tether.mass_per_length", "truth.tether.diameter", "truth.actuators.thrust_max",
+    "truth.actuators.torque_max", "truth.actuators.winch_torque_max", "truth.actuators.drum_friction_speed",
+    "truth.wind.length_scale", "truth.wind.air_density",
     "observer.epsilon", "observer.winch_observer_bandwidth", "observer.mass_rate",
     "observer.torque_observer_bandwidth", "observer.platform_observer_bandwidth", "controller.faithful_bandwidth",
     "sim.duration", "sim.dt", "sim.control_rate", "sensors.*.rate",
     "limits.thrust_max", "limits.winch_torque_max", "metrics.observer_tolerance",
 )
 _NON_NEGATIVE = ("sensors.*.noise_std", "sensors.platform.*_noise_std", "sensors.platform_imu.*_noise_std", "sim.log_every", "sim.seed", "metrics.settle_time",
-                 "observer.attitude_filter_gain")
+                 "observer.attitude_filter_gain", "truth.tether.damping", "truth.tether.drag_coefficient",
+                 "truth.actuators.*_time_constant", "truth.actuators.thrust_min", "truth.actuators.drum_coulomb",
+                 "truth.actuators.drum_viscous", "truth.wind.sigma", "truth.wind.drag_*")
 _NEGATIVE_POLES = ("controller.poles_q", "controller.poles_fpsi", "controller.integral_pole", "observer.roots")
 #: The switches of the extensions beyond the paper (issue 13): any of them on runs the extended law's step.
 EXTENSIONS = ("controller.mass_estimate", "controller.cartesian_integral", "controller.torque_observer",
@@ -121,6 +126,8 @@ ENUMS = {
     "controller.kind": ("decoupling", "baseline", "faithful_baseline", "python", "compiled"),
     "observer.tension_source": ("winch", "load_cell"),
     "controller.baseline_gains": ("high", "low"),
+    "truth.tether.kind": ("rigid", "elastic", "segments"),
+    "truth.wind.turbulence": ("none", "dryden"),
 }
 
 
@@ -180,6 +187,7 @@ def _check_rules(cfg: dict) -> None:
     dt, duration = flat["sim.dt"], flat["sim.duration"]
     if duration < dt:
         raise ConfigError(f"sim.duration: must be at least sim.dt = {dt!r}, got {duration!r}")
+    _check_truth_rules(flat)
     if flat["sim.mode"] == "sampled":
         rate = flat["sim.control_rate"]
         steps = 1.0 / (dt * rate)
@@ -188,6 +196,32 @@ def _check_rules(cfg: dict) -> None:
                 f"sim.control_rate: {rate!r} Hz must divide 1/sim.dt = {1.0 / dt!r} Hz into an integer "
                 f"number of steps (got {steps!r} steps per control period)"
             )
+
+
+def _check_truth_rules(flat: dict) -> None:
+    """Cross-key rules of [truth.tether], [truth.actuators] and [truth.wind] (issue 14)."""
+    models = (flat["truth.tether.kind"] != "rigid" or flat["truth.actuators.enabled"] or flat["truth.wind.enabled"])
+    if models and flat["controller.kind"] not in ("decoupling", "baseline"):
+        raise ConfigError(f"controller.kind: the truth models ([truth.tether] kind other than rigid, [truth.actuators], "
+                          f"[truth.wind]) run with decoupling or baseline, got {flat['controller.kind']!r}")
+    for key in EXTENSIONS:
+        if models and flat[key]:
+            raise ConfigError(f"{key}: the extensions run on the rigid truth; the truth models ([truth.tether] kind "
+                              "other than rigid, [truth.actuators], [truth.wind]) run with the paper's law and the "
+                              "baseline")
+    dt = flat["sim.dt"]
+    for key in ("truth.actuators.rotor_time_constant", "truth.actuators.winch_time_constant"):
+        tau = flat[key]
+        if 0 < tau < dt:
+            raise ConfigError(f"{key}: a lag of {tau!r} s is shorter than sim.dt = {dt!r} s (use 0 for no lag)")
+    lo, hi = flat["truth.actuators.thrust_min"], flat["truth.actuators.thrust_max"]
+    if not lo < hi:
+        raise ConfigError(f"truth.actuators.thrust_max: must be above thrust_min = {lo!r}, got {hi!r}")
+    if flat["truth.wind.enabled"] and flat["truth.wind.turbulence"] == "dryden":
+        mean = flat["truth.wind.mean"]
+        if math.hypot(mean[0], mean[1]) <= 0:
+            raise ConfigError("truth.wind.mean: Dryden turbulence is carried by the mean wind: it needs a horizontal "
+                              f"mean wind, got {mean!r}")
 
 
 def log_rows(sim: dict) -> tuple[int, int]:

@@ -51,6 +51,7 @@ def exo_rows(t: np.ndarray, platform, trajectory):
     rows[:, EXO["p_C"]], rows[:, EXO["p_C_dot"]], rows[:, EXO["p_C_ddot"]] = ps.p, ps.p_dot, ps.p_ddot
     rows[:, EXO["R_C"]] = plat[:, PLATFORM["R_C"]]      # ... and the true R_C, w_C for the truth
     rows[:, EXO["w_C"]] = ps.w[:, 0, :]
+    rows[:, EXO["wind"]] = 0.0                         # still air ([truth.wind]: RunInputs fills it per block)
     yd = rows[:, EXO["yd"]]
     yd[:, YD["l"]], yd[:, YD["phi"]], yd[:, YD["delta"]] = ds.q[:, 0], ds.q[:, 1], ds.q[:, 2]
     yd[:, YD["f_L"]], yd[:, YD["psi"]] = ds.f_L, ds.psi
@@ -128,6 +129,7 @@ class RunInputs:
         self._sensors, self._platform_spec, self._seed = cfg["sensors"], cfg["sensors"]["platform"], cfg["sim"]["seed"]
         self.extra_sensors = extra_sensors    # the extended law's: its sensors' errors and flags after Table I's
         self.kernels = kernels(platform, trajectory)
+        self._wind = cfg["truth"]["wind"] if cfg["truth"]["wind"]["enabled"] else None
         # a step that reads only the platform's position at mid-steps (sampled mode) gets only that there
         self.half_position_only = self.kernels is not None and set(half_reads) <= {"p_C", "p_C_dot", "p_C_ddot"}
 
@@ -146,6 +148,7 @@ class RunInputs:
             return out
         platform, _, plan = self.kernels
         rows = np.empty((len(t), EXO.size)) if out is None else out
+        rows[:, EXO["wind"]] = 0.0                       # still air (no kernel writes it)
         platform(t, rows)
         self._check_platform(t, rows)
         plan(t, rows)
@@ -170,6 +173,11 @@ class RunInputs:
         noise = sensors.SensorErrors(self._sensors, self.dt, self._seed)
         extra = sensors.ExtraSensorErrors(self._sensors, self.dt, self._seed) if self.extra_sensors else None
         meas = sensors.PlatformErrors(self._platform_spec, self._seed)
+        wind = None
+        if self._wind is not None:                       # the air velocity: sim.truth, seeded like the sensors
+            from .truth import WindBlocks
+
+            wind = WindBlocks(self._wind, self.dt, self._seed)
         size = min(size, self.n_pad)
         buf = np.zeros((2 * size + 1, EXO.size))            # rows at the steps, then at the mid-steps
         n_flags = FLAGS.size + (extra.size if extra else 0)
@@ -177,6 +185,8 @@ class RunInputs:
         for k0 in range(0, self.n_pad, size):
             with np.errstate(all="ignore"):          # non-finite inputs are caught by the step's flags
                 block = self._block(k0, min(size, self.n_pad - k0), size, buf, flags, noise, extra, meas)
+            if wind is not None:
+                wind.fill(k0, block.n, block.E_int, block.E_half)
             yield block
 
     def _block(self, k0: int, n: int, size: int, buf, flags, noise, extra, meas) -> Block:

@@ -16,6 +16,7 @@ from ..native import FastCall
 from .compiled import library_function
 from .inputs import Block, block_steps
 from .prepared import Prepared
+from .truth import truth_stats
 
 __all__ = ["Record", "Trace", "TraceBuffer", "loop"]
 
@@ -41,6 +42,7 @@ class Trace:
     stop_code: int                   # 0: ran to the end
     stop_step: int                   # n_steps, or the step it stopped at
     stop_diag: np.ndarray | None     # the diagnostics of the stop step
+    truth: dict | None = None        # the truth models' statistics (sim.truth.TruthStats), from every step
 
 
 class TraceBuffer:
@@ -53,6 +55,7 @@ class TraceBuffer:
         self.logs = np.empty((rows, p.layouts["log"].size))
         self.exo = np.empty((rows, EXO.size))
         self.m = 0
+        self.truth = truth_stats(p.cfg, p.layouts["log"], p.dt, p.nominal.r_W)
 
     def add(self, block: Block, logs: np.ndarray, stop: int) -> None:
         """The logged steps k0 <= k < stop of `block`, whose step logs are logs[k - k0]."""
@@ -62,10 +65,12 @@ class TraceBuffer:
         self.logs[self.m:self.m + m] = logs[local]
         self.exo[self.m:self.m + m] = block.E_int[local]
         self.m += m
+        if self.truth is not None:                    # from every step, before the log keeps one in log_every
+            self.truth.add(block.k0, logs[:max(0, stop - block.k0)])
 
     def trace(self, stop_code: int, stop_step: int, stop_diag=None) -> Trace:
         return Trace(np.arange(self.m) * self.every, self.logs[:self.m], self.exo[:self.m], stop_code, stop_step,
-                     stop_diag)
+                     stop_diag, None if self.truth is None else self.truth.result())
 
 
 def loop(p: Prepared, progress=None, record: Record | None = None) -> Trace:

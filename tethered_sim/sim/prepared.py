@@ -25,6 +25,7 @@ from ..physics.plant import truth_params as truth_params_vector, truth_state
 from ..world.platform import make_platform
 from ..world.trajectory import make_trajectory
 from . import extensions
+from . import truth as truth_models
 from .compiled import library_function, library_layouts
 from .inputs import RunInputs, Tables, exo_rows, truncate_platform
 
@@ -141,7 +142,8 @@ def _par_vector(cfg, nom: Params, tru: Params) -> np.ndarray:
                     gains=_gain_vector(cfg), hgo=hgo_gains(obs["roots"], obs["epsilon"]), h_W=cfg["environment"]["h_W"],
                     feedback_observer=1.0 if cfg["sim"]["feedback"] == "observer" else 0.0,
                     stop_on_slack=1.0 if cfg["sim"]["on_slack"] == "stop" else 0.0,
-                    tau_scale=nom.r_W / tru.r_W, k_att=obs["attitude_filter_gain"])
+                    tau_scale=nom.r_W / tru.r_W, k_att=obs["attitude_filter_gain"],
+                    **truth_models.par_blocks(cfg, tru.r_W))
 
 
 def initial_state(cfg, exo0: np.ndarray, nom: Params, tru: Params):
@@ -248,10 +250,12 @@ _CONTROLLER_STEPS = {"decoupling": "", "baseline": "_baseline", "faithful_baseli
 
 def step_name(cfg: dict) -> str:
     """The generated step a config runs: continuous | sampled, the controller's suffix (_baseline, _faithful,
-    _external for a Python controller, _user for a compiled one) and _ext when an extension beyond the paper is on
-    (tethered_sim.sim.extensions: the extended law's step)."""
+    _external for a Python controller, _user for a compiled one), _ext when an extension beyond the paper is on
+    (tethered_sim.sim.extensions: the extended law's step) and the truth model's ([truth.*]: sim.truth.truth_suffix;
+    the schema allows truth models with the law and the baseline only)."""
     return (("sampled" if cfg["sim"]["mode"] == "sampled" else "continuous")
-            + _CONTROLLER_STEPS[cfg["controller"]["kind"]] + ("_ext" if extensions.enabled(cfg) else ""))
+            + _CONTROLLER_STEPS[cfg["controller"]["kind"]] + ("_ext" if extensions.enabled(cfg) else "")
+            + truth_models.truth_suffix(cfg))
 
 
 def log_every(cfg: dict) -> int:
@@ -310,5 +314,11 @@ def prepare(cfg: dict, platform=None, trajectory=None) -> Prepared:
     par = _par_vector(cfg, nom, tru)
     if extensions.enabled(cfg):                    # the extended law's vectors: the paper's, blocks appended
         par, c0 = extensions.append_blocks(cfg, par, c0, x0, exact0, nom)
+    if layouts["x"].size != x0.size:                 # a truth model with states of its own (sim.truth)
+        plan_t = np.arange(0, n_steps + 1, max(1, int(round(PLAN_CHECK_PERIOD / dt)))) * dt
+        l_min = float(np.min(inputs.exact(plan_t)[:, EXO["yd"]][:, YD["l"].start]))
+        truth_models.check_step(cfg, l_min, PAR.split(par)["params_truth"])
+        u0 = truth_models.initial_input(C.split(c0)["u_hold"], nom.r_W / tru.r_W)
+        x0 = truth_models.extend_state(cfg, layouts["x"], x0, u0, exact0, PAR.split(par))
     return Prepared(cfg, dt, n_steps, chunk, function, inputs, T_c, par, x0, c0, tru, nom, layouts,
                     log_every(cfg), library)

@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -10,6 +10,7 @@ from ..errors import NonFiniteError
 from .log import assemble_log
 from .metrics import metrics as compute_metrics
 from ..layout import CODES, DIAG
+from . import truth as truth_models
 from .extensions import extension_log
 from .loop import Trace
 from .prepared import Prepared
@@ -26,6 +27,7 @@ class SimResult:
     wall_time: float
     stopped_at: float | None = None
     extension: dict | None = None    # the extended law's estimator states at the log rows (tethered_sim.sim.extensions)
+    extra: dict = field(default_factory=dict)   # the truth models' log columns {name: (rows,)}, after LOG_COLUMNS
 
 
 def status_text(code: int, diag: np.ndarray, t: float) -> str:
@@ -61,6 +63,7 @@ def finish(p: Prepared, trace: Trace, wall0: float, loop_time: float) -> SimResu
     m = compute_metrics(log, settle_time=cfg["metrics"]["settle_time"],
                         observer_tolerance=cfg["metrics"]["observer_tolerance"])
     wall = time.perf_counter() - wall0
+    m.update(trace.truth or {})              # the truth models' statistics, from every step (sim.truth)
     m["wall_time"] = wall
     m["loop_time"] = loop_time
     tru = p.truth
@@ -68,6 +71,7 @@ def finish(p: Prepared, trace: Trace, wall0: float, loop_time: float) -> SimResu
               "link_offset": list(cfg["vehicle"]["link_offset"])}
     return SimResult(log, status, params, m, wall,
                      stopped_at=None if not stop_code else float(stop_step * p.dt),
-                     extension=extension_log(trace.logs[keep], p.layouts["log"]))
+                     extension=extension_log(trace.logs[keep], p.layouts["log"]),
+                     extra=truth_models.extra_log(cfg, p.layouts["log"], trace.logs[keep]))
 
 
