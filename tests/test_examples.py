@@ -19,3 +19,18 @@ def test_tour_script_runs(tmp_path):
     for name in ("log.csv", "summary.json", "outputs.png", "estimates.png", "trajectory3d.png", "inputs.png"):
         assert (out / "run" / name).stat().st_size > 0
     assert Image.open(out / "run.gif").n_frames == 50
+
+
+def test_readme_sweep_rerun_command_is_the_one_the_tool_writes(tmp_path):
+    """The README's sweep file and its example re-run command (run 1) agree with what the tool derives."""
+    import re
+
+    from tethered_sim.campaign.spec import load_sweep, make_task, rerun_command
+
+    text = (ROOT / "README.md").read_text()
+    section = text[text.index("## Monte Carlo sweeps"):]
+    toml = re.search(r"```toml\n(.*?)```", section, re.S).group(1)
+    shown = re.search(r"```sh\n(tethered-sim run --case .*?)```", section, re.S).group(1)
+    (tmp_path / "s.toml").write_text(toml)
+    written = rerun_command(make_task(load_sweep(tmp_path / "s.toml"), 1), out="sweep-run-00001")
+    assert " ".join(shown.replace("\\\n", " ").split()) == written
