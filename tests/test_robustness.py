@@ -20,3 +20,49 @@ def test_boundaries_are_the_first_lost_and_slack_values():
             for i, v in enumerate(values)]
     b = next(x for x in robustness.boundaries(rows) if x["factor"] == "stiffness" and x["controller"] == "ours")
     assert b["lost_at"] == values[3] and b["slack_at"] == values[5] and not b["nominal_lost"]
+
+
+def test_the_new_controllers_are_scanned_and_run_where_they_have_a_step(tmp_path):
+    """ours + extensions and the faithful baseline are in the scan; on the rigid truth (accel_bias) they run
+    through the engine, on the [truth.*] models the schema refuses them and the row says why."""
+    out = tmp_path / "rob"
+    assert main(["robustness", "--out", str(out), "--duration", "0.3", "--no-plots"]) == 0
+    data = json.loads((out / "robustness.json").read_text())
+    assert {"ours_ext", "faithful_baseline", "ours_integral"} <= set(data["controllers"])
+    for c in ("ours_ext", "faithful_baseline"):
+        rigid = [r for r in data["runs"] if r["controller"] == c and r["factor"] == "accel_bias"]
+        assert len(rigid) == len(robustness.FACTORS["accel_bias"][2]) and all(r["run"] for r in rigid)
+        assert all(isinstance(r["lost"], bool) and isinstance(r["slack"], bool) for r in rigid)
+        b = next(x for x in data["boundaries"] if x["factor"] == "accel_bias" and x["controller"] == c)
+        assert b["run"]
+        for r in data["runs"]:
+            if r["controller"] == c and r["factor"] != "accel_bias" and not r["run"]:
+                assert r["status"].startswith("not run: ") and r["lost"] is None and r["slack"] is None
+
+
+def test_boundaries_of_the_extended_law_are_computed_the_same_way():
+    """The first lost / slack value among the settings that ran; a not-run setting is neither; a controller
+    with no run has run = False and the report says "not run"."""
+    values = robustness.FACTORS["accel_bias"][2]
+    rows = [{"factor": "accel_bias", "value": v, "controller": "ours_ext", "lost": i >= 2, "slack": i >= 4, "run": True}
+            for i, v in enumerate(values) if i != 1]
+    rows.append(robustness.not_run(robustness.Setting("accel_bias", values[1], "ours_ext", []), "no step"))
+    rows += [robustness.not_run(robustness.Setting("stiffness", v, "ours_ext", []), "no step")
+             for v in robustness.FACTORS["stiffness"][2]]
+    bs = {(x["factor"], x["controller"]): x for x in robustness.boundaries(rows)}
+    b = bs["accel_bias", "ours_ext"]
+    assert b["lost_at"] == values[2] and b["slack_at"] == values[4] and b["run"] and not b["nominal_lost"]
+    s = bs["stiffness", "ours_ext"]
+    assert not s["run"] and s["lost_at"] is None and robustness.boundary_text(s) == ("not run", "not run")
+    assert robustness.boundary_text(b) == (f"{values[2]:g} m/s^2", f"{values[4]:g} m/s^2")
+
+
+def test_a_biased_accelerometer_stops_the_extended_law_as_slack_on_the_rigid_truth():
+    """accel_bias: the link would push within 0.1 s with a 0.1 m/s^2 bias (a stop, counted as slack and lost); the
+    unbiased extended law runs (rows as evaluate() makes them from real runs)."""
+    items = [s for s in robustness.settings(0.3) if s.factor == "accel_bias" and s.controller == "ours_ext"
+             and s.value in (0.0, 0.1)]
+    rows, _ = robustness.run_settings(items)
+    by = {r["value"]: r for r in rows}
+    assert by[0.1]["status"].startswith("slack") and by[0.1]["slack"] and by[0.1]["lost"]
+    assert by[0.0]["status"] == "ok" and not by[0.0]["slack"]

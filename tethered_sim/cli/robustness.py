@@ -11,8 +11,10 @@ from .common import fail
 def add_parser(sub) -> None:
     p = sub.add_parser("robustness", help="scan tether stiffness, rotor lag and wind; where each controller loses tracking",
                        description="Run the paper's task on a truth that differs from the controllers' model, one "
-                                   "factor at a time (tether stiffness, rotor time constant, wind), for our law and the "
-                                   "baselines; write robustness.md, robustness.json and one figure per factor to --out.")
+                                   "factor at a time (tether stiffness, rotor time constant, wind, accelerometer bias), "
+                                   "for our law (with and without the extensions beyond the paper) and the baselines "
+                                   "(settings without a generated step are recorded as not run); write robustness.md, "
+                                   "robustness.json and one figure per factor to --out.")
     p.add_argument("--out", default="robustness", metavar="DIR", help="output directory (default: robustness)")
     p.add_argument("--duration", type=float, metavar="S", default=None,
                    help="simulated time per run [s] (default: sim.duration, the whole task)")
@@ -41,9 +43,8 @@ def cmd_robustness(args) -> int:
     if sys.stderr.isatty():
         print(file=sys.stderr)
     for b in robustness.boundaries(rows):
-        unit = robustness.FACTORS[b["factor"]][1]
-        lost = "at nominal" if b["nominal_lost"] else ("-" if b["lost_at"] is None else f"{b['lost_at']:g} {unit}")
-        slack = "-" if b["slack_at"] is None else f"{b['slack_at']:g} {unit}"
-        print(f"{b['factor']:<10} {b['controller']:<14} tracking lost: {lost:<12} slack: {slack}")
-    print(f"{len(rows)} runs in {wall:.0f} s; report in {args.out}/robustness.md")
+        lost, slack = robustness.boundary_text(b)
+        print(f"{b['factor']:<10} {b['controller']:<17} tracking lost: {lost:<15} slack: {slack}")
+    ran = sum(bool(r.get("run", True)) for r in rows)
+    print(f"{ran} runs ({len(rows) - ran} settings not run) in {wall:.0f} s; report in {args.out}/robustness.md")
     return 0
