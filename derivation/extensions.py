@@ -49,6 +49,21 @@ winch J_W_bar l_ddot = tau_W_bar + f_L, R_dot = R [w]x with w in the body frame,
        y1' = y2 + 3 w e,  y2' = y3 + 3 w^2 e,  y3' = w^3 e,   e = y - y1,
    gives v_C_dot, v_C_ddot, v_C_dddot from v_C_dot and omega_C, omega_C_dot, omega_C_ddot from
    the rate; the law's w_1 gets them in place of its higher derivatives (omega_C_dddot stays 0).
+   The one-beyond chains (observer.platform_observer_chains = "one_beyond"; default "third_order",
+   the chains above): a chain of order n (states y .. y^(n-1), model y^(n) = 0, gains the binomial
+   coefficients of (s + w)^n),
+       x_i' = x_{i+1} + C(n, i) w^i e  (i = 1 .. n, x_{n+1} = 0),   e = y - x_1,
+   with n one more than the highest derivative of y the law reads: n = 4 on v_C_dot (the law reads
+   v_C_dot .. v_C_dddot, y .. y^(2); model: v_C's fourth derivative constant) and n = 5 on omega_C
+   (the law reads omega_C .. omega_C_dddot, y .. y^(3); model: omega_C's fourth derivative constant),
+   so w_1 gets omega_C_dddot as well. Why one beyond: the estimate x_(k+1) of y^(k) is y^(k) through
+       H_nk(s) = sum_{j > k} C(n, j) w^j s^(n-j) / (s + w)^n,   1 - H_nk(s) = O((s/w)^(n-k)),
+   so the top state of any chain (k = n - 1) lags with an error of first order in Omega/w (n Omega/w:
+   the third-order chains' v_C_dddot and omega_C_ddot, 3 Omega/w = 21 % at the road's 2.1 rad/s
+   bumps), every state below it with an error of second order or higher (the one-beyond chains'
+   v_C_dddot and omega_C_dddot: 6 (Omega/w)^2 and 10 (Omega/w)^2, 3 % and 5 % there). The pole is the
+   same rule's -w (below). The price is noise: white noise on y gives x_(k+1) a std growing as
+   w^(k + 1/2), so omega_C_dddot from the gyroscope is noisier than omega_C_ddot by about w.
 
 Parameters, each by a rule stated before any claim figure was run (numbers for the defaults:
 closed-loop poles (-1, -2, -3, -4) and (-1, -2), integral pole -0.5, the paper's HGO eps = 0.1
@@ -69,6 +84,7 @@ with roots (-3, -4), i.e. poles -30 and -40 rad/s; case d's sensor noise):
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import casadi as ca
@@ -179,21 +195,44 @@ def chain_rate(y, x1, x2, x3, omega):
     return x2 + 3 * omega * e, x3 + 3 * omega**2 * e, omega**3 * e
 
 
-def platform_observer_rate(z, accel, gyro_C, R_C, v_C, w_C, g, omega):
-    """z_platform_dot from the platform IMU (accel: specific force, gyro_C: rate, platform frame)."""
+def chain_rate_n(y, xs, omega):
+    """Chain observer of order n = len(xs) of a signal y with states (y, y', .., y^(n-1)), the model y^(n) = 0:
+        x_i' = x_{i+1} + C(n, i) omega^i e  (i = 1 .. n, x_{n+1} = 0),   e = y - x_1,
+    error dynamics (s + omega)^n (the binomial coefficients of (s + omega)^n)."""
+    n, e = len(xs), y - xs[0]
+    return [(xs[i + 1] if i + 1 < n else 0) + math.comb(n, i + 1) * omega**(i + 1) * e for i in range(n)]
+
+
+def platform_observer_rate(z, accel, gyro_C, R_C, v_C, w_C, g, omega, chains=0):
+    """z_platform_dot from the platform IMU (accel: specific force, gyro_C: rate, platform frame).
+
+    chains (a 0/1 switch, observer.platform_observer_chains): 0 the third-order chains (the states the one-beyond
+    chains add stay where they are), 1 the one-beyond chains (4 states on v_C_dot, 5 on omega_C)."""
     b = Z_PLATFORM.split(z)
     a = platform_accel_signal(accel, R_C, v_C, w_C, g)
     a1, a2, a3 = chain_rate(a, b["v_C_dot"], b["v_C_ddot"], b["v_C_dddot"], omega)
     r1, r2, r3 = chain_rate(gyro_C, b["w_C"], b["w_C_dot"], b["w_C_ddot"], omega)
-    return Z_PLATFORM.cat(v_C_dot=a1, v_C_ddot=a2, v_C_dddot=a3, w_C=r1, w_C_dot=r2, w_C_ddot=r3)
+    zero = ca.SX.zeros(3)
+    third = Z_PLATFORM.cat(v_C_dot=a1, v_C_ddot=a2, v_C_dddot=a3, w_C=r1, w_C_dot=r2, w_C_ddot=r3,
+                           v_C_d4=zero, w_C_dddot=zero, w_C_d4=zero)
+    if isinstance(chains, (int, float)) and chains == 0:
+        return third
+    va = chain_rate_n(a, [b[k] for k in ("v_C_dot", "v_C_ddot", "v_C_dddot", "v_C_d4")], omega)
+    wa = chain_rate_n(gyro_C, [b[k] for k in ("w_C", "w_C_dot", "w_C_ddot", "w_C_dddot", "w_C_d4")], omega)
+    beyond = Z_PLATFORM.cat(v_C_dot=va[0], v_C_ddot=va[1], v_C_dddot=va[2], v_C_d4=va[3], w_C=wa[0],
+                            w_C_dot=wa[1], w_C_ddot=wa[2], w_C_dddot=wa[3], w_C_d4=wa[4])
+    return ca.if_else(chains > 0, beyond, third)
 
 
-def platform_with_estimates(platform, z):
-    """w_1 with v_C_dot .. v_C_dddot and w_C_dot, w_C_ddot from the platform-IMU observer, w_C_dddot = 0."""
+def platform_with_estimates(platform, z, chains=0):
+    """w_1 with v_C_dot .. v_C_dddot and w_C_dot, w_C_ddot from the platform-IMU observer; w_C_dddot from the
+    one-beyond chains (chains = 1), else 0."""
     p, b = PLATFORM.split(platform), Z_PLATFORM.split(z)
+    w3 = ca.SX.zeros(3) if isinstance(chains, (int, float)) and chains == 0 else \
+        ca.if_else(chains > 0, b["w_C_dddot"], ca.SX.zeros(3))
     return PLATFORM.cat(R_C=p["R_C"], v_C=p["v_C"], v_C_dot=b["v_C_dot"], v_C_ddot=b["v_C_ddot"],
                         v_C_dddot=b["v_C_dddot"], w_C=p["w_C"], w_C_dot=b["w_C_dot"], w_C_ddot=b["w_C_ddot"],
-                        w_C_dddot=ca.SX.zeros(3))
+                        w_C_dddot=w3)
 
 
 # ---- generated functions (for the tests: the compiled C against numpy references) ---------------
@@ -214,10 +253,11 @@ def functions() -> list[ca.Function]:
     zp, acc, gC, Rc, vC, wC, g = (Z_PLATFORM.sym("z_platform"), sx("accel", 3), sx("gyro_C", 3), sx("R_C", 9),
                                   sx("v_C", 3), sx("w_C", 3), sx("g"))
     R = ca.reshape(Rc, 3, 3).T
-    plat = ca.Function("platform_observer", [zp, acc, gC, Rc, vC, wC, g, om],
-                       [platform_observer_rate(zp, acc, gC, R, vC, wC, g, om),
+    chains = sx("chains")
+    plat = ca.Function("platform_observer", [zp, acc, gC, Rc, vC, wC, g, om, chains],
+                       [platform_observer_rate(zp, acc, gC, R, vC, wC, g, om, chains),
                         platform_accel_signal(acc, R, vC, wC, g)],
-                       ["z_platform", "accel", "gyro_C", "R_C", "v_C", "w_C", "g", "omega"],
+                       ["z_platform", "accel", "gyro_C", "R_C", "v_C", "w_C", "g", "omega", "chains"],
                        ["z_platform_dot", "v_C_dot"], CSE)
     q, q0, s = sx("q", 3), sx("q_d", 3), sx("s_cart", 3)
     cart = ca.Function("cartesian_integral", [q, q0, s], [platform_error(q, q0), cartesian_to_joint(q, s)],

@@ -145,20 +145,25 @@ FAITHFUL_GAINS = _layout("faithful_gains", "gains of the faithful hierarchical b
 Z_WINCH = _layout("z_winch", "the winch observer's state: link length, its rate, the tension (nominal-radius units) "
                   "[m, m/s, N]", ("l", 1), ("l_dot", 1), ("f_L", 1))
 Z_PLATFORM = _layout("z_platform", "the platform-IMU observer's state (platform frame): v_C_dot and two derivatives "
-                     "from the specific force, omega_C and two derivatives from the rate",
-                     ("v_C_dot", 3), ("v_C_ddot", 3), ("v_C_dddot", 3), ("w_C", 3), ("w_C_dot", 3), ("w_C_ddot", 3))
+                     "from the specific force, omega_C and two derivatives from the rate; then the states the "
+                     "one-beyond chains add (observer.platform_observer_chains): v_C's fourth derivative, omega_C's "
+                     "third and fourth (zero with the third-order chains)",
+                     ("v_C_dot", 3), ("v_C_ddot", 3), ("v_C_dddot", 3), ("w_C", 3), ("w_C_dot", 3), ("w_C_ddot", 3),
+                     ("v_C_d4", 3), ("w_C_dddot", 3), ("w_C_d4", 3))
 EXT_STATE = _layout("ext_state", "the extensions' controller state: winch observer, mass estimate [kg], integral of "
                     "the platform-frame position error [m s], torque observer (body rate [rad/s], disturbance torque "
                     "[N m]), platform-IMU observer", ("z_winch", 3), ("m_hat", 1), ("s_cart", 3), ("w_dob", 3),
-                    ("tau_d", 3), ("z_platform", 18))
+                    ("tau_d", 3), ("z_platform", Z_PLATFORM.size))
 MEAS_EXTRA = _layout("meas_extra", "the extensions' sensors: winch load cell f_L [N], platform IMU specific force "
                      "R_C^T (p_C_ddot + g e_z) [m/s^2] and angular rate omega_C [rad/s] (platform frame)",
                      ("load_cell", 1), ("platform_imu_accel", 3), ("platform_imu_gyro", 3))
 EXT_PAR = _layout("ext_par", "the extensions' switches (0/1) and parameters: mass estimate, tension source "
                   "(0 winch observer, 1 load cell), mass-estimate rate [1/s], winch-observer pole [1/s], Cartesian "
-                  "integral, torque observer and its pole [1/s], platform IMU and its pole [1/s]",
+                  "integral, torque observer and its pole [1/s], platform IMU and its pole [1/s], the platform-IMU "
+                  "observer's chains (0 third-order, 1 one beyond the law's highest derivative)",
                   ("mass_estimate", 1), ("load_cell", 1), ("k_mass", 1), ("omega_winch", 1), ("cartesian_integral", 1),
-                  ("torque_observer", 1), ("omega_torque", 1), ("platform_imu", 1), ("omega_platform", 1))
+                  ("torque_observer", 1), ("omega_torque", 1), ("platform_imu", 1), ("omega_platform", 1),
+                  ("platform_chains", 1))
 MEAS_EXT = _layout("meas_ext", "measurements of the extended law: Table I's, then the extensions' sensors",
                    *MEAS.blocks, *MEAS_EXTRA.blocks)
 C_EXT = _layout("c_ext", "controller state of the extended law: c, then the extensions' state and their held "

@@ -6,8 +6,8 @@ faithful baseline (section 2), built by derivation/step.py's builder from contro
   winch observer and the mass estimate (W_R uses the mass m* that closes |f_R e_z - m w_5| = f_L_hat,
   the observer (21) and the law the filtered m_hat), the Cartesian integral (in place of the joint
   integral of the l, phi, delta chains), the gyroscope torque-disturbance observer (subtracted from
-  the law's tau_R), the platform-IMU observer (its v_C_dot .. v_C_dddot, w_C_dot, w_C_ddot in the w_1
-  the observer and the law use). Its vectors are the paper's with blocks appended (c_ext, meas_ext,
+  the law's tau_R), the platform-IMU observer (its v_C_dot .. v_C_dddot, w_C_dot, w_C_ddot, and with the one-beyond
+  chains w_C_dddot, in the w_1 the observer and the law use). Its vectors are the paper's with blocks appended (c_ext, meas_ext,
   noise_ext, par_ext, flags_ext, log_ext). A switch that is off selects the paper's quantity with
   if_else, so with every switch off the extended step computes the paper's step exactly (tested:
   the logs are equal bit for bit).
@@ -48,8 +48,8 @@ class Extended(Decoupling):
         m_nom = PARAMS.split(nom)["m_R"]
         mass_on = P["mass_estimate"] > 0
         m_star = X.mass_from_tension(f_R, MEAS_EXT.split(meas)["accelerometer"], self._tension(S, meas, P), S["m_hat"])
-        platform = ca.if_else(P["platform_imu"] > 0, X.platform_with_estimates(E["platform"], S["z_platform"]),
-                              E["platform"])
+        estimated = X.platform_with_estimates(E["platform"], S["z_platform"], P["platform_chains"])
+        platform = ca.if_else(P["platform_imu"] > 0, estimated, E["platform"])
         return {"platform": platform,
                 "params": ca.if_else(mass_on, _with_mass(nom, S["m_hat"]), nom),
                 "m_attitude": ca.if_else(mass_on, m_star, m_nom)}
@@ -85,7 +85,7 @@ class Extended(Decoupling):
         p = PLATFORM.split(E["platform"])
         R_C = ca.reshape(p["R_C"], 3, 3).T
         z_p = X.platform_observer_rate(S["z_platform"], m["platform_imu_accel"], m["platform_imu_gyro"], R_C,
-                                       p["v_C"], p["w_C"], nom["g"], sw["omega_platform"])
+                                       p["v_C"], p["w_C"], nom["g"], sw["omega_platform"], sw["platform_chains"])
         return {"z_winch": z_w, "m_hat": sw["k_mass"] * (m_star - S["m_hat"]), "w_dob": w_dob, "tau_d": tau_d,
                 "z_platform": z_p}
 

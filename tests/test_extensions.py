@@ -34,6 +34,18 @@ def chain_ref(y, x, om):
     return np.array([x[1] + 3 * om * e, x[2] + 3 * om**2 * e, om**3 * e])
 
 
+def chain_ref_n(y, x, om):
+    """Chain observer of order n = len(x) with error polynomial (s + om)^n, written out from its coefficients."""
+    n = len(x)
+    coef = np.poly([-om] * n)[1:]                 # s^n + c_1 s^(n-1) + ... + c_n = (s + om)^n
+    e = y - x[0]
+    return np.array([(x[i + 1] if i + 1 < n else 0.0) + coef[i] * e for i in range(n)])
+
+
+V_BLOCKS = ("v_C_dot", "v_C_ddot", "v_C_dddot", "v_C_d4")               # the one-beyond chains' states
+W_BLOCKS = ("w_C", "w_C_dot", "w_C_ddot", "w_C_dddot", "w_C_d4")
+
+
 def test_winch_observer_matches_numpy():
     for _ in range(50):
         args = [RNG.normal(0, 2, 3), RNG.uniform(0.5, 5), RNG.uniform(-5, 1), RNG.uniform(1, 6), RNG.uniform(5, 60)]
@@ -73,25 +85,33 @@ def test_mass_from_tension_at_hover_and_below_the_minimum_tension():
 
 
 def test_platform_observer_matches_numpy():
-    for _ in range(50):
-        z = RNG.normal(0, 1, 18)
-        acc, gyro, v, w = RNG.normal(0, 3, 3), RNG.normal(0, 0.3, 3), RNG.normal(0, 2, 3), RNG.normal(0, 0.3, 3)
-        R = random_rotation(RNG)
-        om, g = RNG.uniform(5, 60), 9.81
-        got, sig = evaluate("platform_observer", z, acc, gyro, R.ravel(), v, w, [g], [om])
-        a = acc - g * R.T @ E_Z - np.cross(w, v)
-        np.testing.assert_allclose(sig, a, rtol=1e-13, atol=1e-13)
-        Z = L.layout("z_platform").split(z)
-        ref = np.zeros(18)
-        out = L.layout("z_platform").split(ref)
-        for k in range(3):
-            ya = chain_ref(a[k], [Z["v_C_dot"][k], Z["v_C_ddot"][k], Z["v_C_dddot"][k]], om)
-            yw = chain_ref(gyro[k], [Z["w_C"][k], Z["w_C_dot"][k], Z["w_C_ddot"][k]], om)
-            for b, v_ in zip(("v_C_dot", "v_C_ddot", "v_C_dddot"), ya):
-                out[b][k] = v_
-            for b, v_ in zip(("w_C", "w_C_dot", "w_C_ddot"), yw):
-                out[b][k] = v_
-        np.testing.assert_allclose(got, ref, rtol=1e-12, atol=1e-12)
+    Zl = L.layout("z_platform")
+    for chains in (0, 1):
+        for _ in range(50):
+            z = RNG.normal(0, 1, Zl.size)
+            acc, gyro, v, w = RNG.normal(0, 3, 3), RNG.normal(0, 0.3, 3), RNG.normal(0, 2, 3), RNG.normal(0, 0.3, 3)
+            R = random_rotation(RNG)
+            om, g = RNG.uniform(5, 60), 9.81
+            got, sig = evaluate("platform_observer", z, acc, gyro, R.ravel(), v, w, [g], [om], [chains])
+            a = acc - g * R.T @ E_Z - np.cross(w, v)
+            np.testing.assert_allclose(sig, a, rtol=1e-13, atol=1e-13)
+            Z = Zl.split(z)
+            ref = np.zeros(Zl.size)
+            out = Zl.split(ref)
+            for k in range(3):
+                if chains:          # 4 states on v_C_dot, 5 on omega_C
+                    ya = chain_ref_n(a[k], [Z[b][k] for b in V_BLOCKS], om)
+                    yw = chain_ref_n(gyro[k], [Z[b][k] for b in W_BLOCKS], om)
+                    va, vw = V_BLOCKS, W_BLOCKS
+                else:               # third-order chains; the states the one-beyond chains add stay (rate 0)
+                    ya = chain_ref(a[k], [Z["v_C_dot"][k], Z["v_C_ddot"][k], Z["v_C_dddot"][k]], om)
+                    yw = chain_ref(gyro[k], [Z["w_C"][k], Z["w_C_dot"][k], Z["w_C_ddot"][k]], om)
+                    va, vw = V_BLOCKS[:3], W_BLOCKS[:3]
+                for b, v_ in zip(va, ya):
+                    out[b][k] = v_
+                for b, v_ in zip(vw, yw):
+                    out[b][k] = v_
+            np.testing.assert_allclose(got, ref, rtol=1e-12, atol=1e-10 if chains else 1e-12)
 
 
 def test_cartesian_integral_is_the_position_error_and_J_q_inverse():
@@ -120,9 +140,77 @@ def test_observer_error_dynamics_have_the_stated_poles():
     Jr = np.array([0.25, 0.3, 0.35])
     f = lambda y: np.concatenate(evaluate("torque_observer", y[:3], y[3:], np.zeros(3), np.zeros(3), Jr, [om]))
     np.testing.assert_allclose(np.poly(_jacobian(f, np.zeros(6))), np.poly([-om] * 6), rtol=1e-6)
-    g = lambda z: evaluate("platform_observer", z, np.zeros(3), np.zeros(3), np.eye(3).ravel(), np.zeros(3),
-                           np.zeros(3), [0.0], [om])[0]
-    np.testing.assert_allclose(np.poly(_jacobian(g, np.zeros(18))), np.poly([-om] * 18), rtol=1e-5)
+    Zl = L.layout("z_platform")
+    for chains, blocks in ((0, (V_BLOCKS[:3], W_BLOCKS[:3])), (1, (V_BLOCKS, W_BLOCKS))):
+        g = lambda z: evaluate("platform_observer", z, np.zeros(3), np.zeros(3), np.eye(3).ravel(), np.zeros(3),
+                               np.zeros(3), [0.0], [om], [chains])[0]
+        A = _jacobian(g, np.zeros(Zl.size))
+        used = set()
+        for chain in blocks:            # each axis of each chain: (s + om)^n, n its number of states
+            for k in range(3):
+                idx = [Zl[b].start + k for b in chain]
+                used |= set(idx)
+                np.testing.assert_allclose(np.poly(A[np.ix_(idx, idx)]), np.poly([-om] * len(idx)), rtol=1e-6)
+        # the chains are decoupled, and the states a chain does not have do not move
+        for i in range(Zl.size):
+            for j in range(Zl.size):
+                same = any(i in c and j in c for c in ([Zl[b].start + k for b in ch] for ch in blocks for k in range(3)))
+                if not same:
+                    assert A[i, j] == 0.0, (chains, i, j)
+        assert len(used) == (18 if chains == 0 else 27)
+
+
+def _chain_gain(n, k, om, s):
+    """H_nk(s): the chain observer's estimate of y^(k) over y^(k) (order n, error (s + om)^n), from its linear error
+    dynamics: x_(k+1) = y^(k) - (s^(k+1) ... ) e  =>  H_nk = sum_{j > k} C(n, j) om^j s^(n - j) / (s + om)^n."""
+    from math import comb
+
+    return sum(comb(n, j) * om**j * s**(n - j) for j in range(k + 1, n + 1)) / (s + om)**n
+
+
+@pytest.mark.parametrize("chains", [0, 1])
+def test_platform_observer_on_an_analytic_motion_has_the_error_of_its_linear_error_dynamics(chains):
+    """Cosine v_C_dot and omega_C (three frequencies, phases per axis; R_C = I, v_C = 0, g = 0, so the accel
+    signal is the specific force): the generated observer, integrated by RK4 (signals exact at the stages), converges
+    to the steady state its error dynamics predict, estimate of y^(k) = Re(H_nk(j W) (j W)^k A e^(j (W t + p))),
+    for every state of both chains (the third-order chains: n = 3; the one-beyond chains: n = 4 on v_C_dot, 5 on
+    omega_C). The predicted errors of the top two states of each chain are 1e-3 .. 0.3 of their derivatives, far
+    above the 1e-5 the estimates match them to."""
+    om, dt, T = 30.0, 1e-3, 2.0
+    Zl = L.layout("z_platform")
+    W = np.array([1.0, 2.1, 3.3])
+    A_v, p_v = np.array([0.03, 0.02, 0.05]), np.array([0.3, 1.1, -0.7])
+    A_w, p_w = np.array([0.05, 0.1, 0.08]), np.array([-0.4, 0.2, 0.9])
+    sig = lambda t, A, p: A * np.cos(W * t + p)
+
+    def rate(z, t):
+        return evaluate("platform_observer", z, sig(t, A_v, p_v), sig(t, A_w, p_w), np.eye(3).ravel(), np.zeros(3),
+                        np.zeros(3), [0.0], [om], [float(chains)])[0]
+
+    z = np.zeros(Zl.size)
+    z[Zl["v_C_dot"]], z[Zl["w_C"]] = sig(0.0, A_v, p_v), sig(0.0, A_w, p_w)
+    n_steps = int(round(T / dt))
+    for i in range(n_steps):
+        t = i * dt
+        k1 = rate(z, t)
+        k2 = rate(z + dt / 2 * k1, t + dt / 2)
+        k3 = rate(z + dt / 2 * k2, t + dt / 2)
+        k4 = rate(z + dt * k3, t + dt)
+        z = z + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    Z, t = Zl.split(z), n_steps * dt
+    jw = 1j * W
+    n_v, n_w = (4, 5) if chains else (3, 3)
+    for blocks, n, A, p in ((V_BLOCKS, n_v, A_v, p_v), (W_BLOCKS, n_w, A_w, p_w)):
+        for k, b in enumerate(blocks):
+            exact = np.real(jw**k * A * np.exp(1j * (W * t + p)))
+            if k >= n:                         # a state this chain does not have: it stays at its initial 0
+                assert np.all(Z[b] == 0.0), b
+                continue
+            predicted = np.real(_chain_gain(n, k, om, jw) * jw**k * A * np.exp(1j * (W * t + p)))
+            atol = 1e-5 * np.abs(jw**k * A).max()    # RK4 at om dt = 0.03: ~(om dt)^4 times the chain's gains
+            if k >= n - 2:                     # the chain's top two states: an error far above the tolerance
+                assert np.abs(predicted - exact).max() > 100 * atol, b
+            np.testing.assert_allclose(Z[b], predicted, rtol=0, atol=atol, err_msg=b)
 
 
 def _discrete_noise_std(rate, n_state, sigma, T, steps=400_000, seed=0):
@@ -173,8 +261,8 @@ def test_v_C_dot_from_the_imu_against_finite_differences_of_v_C():
     t, h, g = np.linspace(1.0, 40.0, 25), 1e-3, 9.81
     s = P.sample(t)
     f_C = np.einsum("nji,nj->ni", s.R, s.p_ddot + g * E_Z)
-    imu = np.array([evaluate("platform_observer", np.zeros(18), f_C[k], s.w[k, 0], s.R[k].ravel(), s.v[k, 0],
-                             s.w[k, 0], [g], [30.0])[1] for k in range(len(t))])
+    imu = np.array([evaluate("platform_observer", np.zeros(L.layout("z_platform").size), f_C[k], s.w[k, 0],
+                             s.R[k].ravel(), s.v[k, 0], s.w[k, 0], [g], [30.0], [0.0])[1] for k in range(len(t))])
     v = lambda tt: P.sample(tt).v[:, 0]
     fd = (-v(t + 2 * h) + 8 * v(t + h) - 8 * v(t - h) + v(t - 2 * h)) / (12 * h)
     np.testing.assert_allclose(imu, s.v[:, 1], atol=1e-12)
@@ -287,6 +375,13 @@ def test_platform_imu_closes_most_of_the_bumpy_road_gap():
     _, flat_imu = _run("c", flat_road + ["controller.platform_imu=true"])
     assert bumpy_imu["position_max"] < bumpy["position_max"] / 4
     assert flat_imu["position_max"] == pytest.approx(flat["position_max"], rel=1e-3, abs=1e-6)
+    # the one-beyond chains: the errors of the estimates the law reads drop from first to second order in W/w
+    # (W/w = 0.07 for the 2.1 rad/s bumps), and omega_C_dddot is estimated
+    beyond = ["controller.platform_imu=true", "observer.platform_observer_chains='one_beyond'"]
+    _, bumpy_beyond = _run("c", beyond)
+    _, flat_beyond = _run("c", flat_road + beyond)
+    assert bumpy_beyond["position_max"] < bumpy_imu["position_max"] / 10
+    assert flat_beyond["position_max"] == pytest.approx(flat["position_max"], rel=1e-3, abs=1e-6)
 
 
 def test_batch_runs_the_variants_one_by_one_with_the_same_results():

@@ -125,6 +125,7 @@ ENUMS = {
     "sim.on_slack": ("stop", "continue"),
     "controller.kind": ("decoupling", "baseline", "faithful_baseline", "python", "compiled"),
     "observer.tension_source": ("winch", "load_cell"),
+    "observer.platform_observer_chains": ("third_order", "one_beyond"),
     "controller.baseline_gains": ("high", "low"),
     "truth.tether.kind": ("rigid", "elastic", "segments"),
     "truth.wind.turbulence": ("none", "dryden"),

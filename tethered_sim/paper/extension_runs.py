@@ -2,9 +2,9 @@
 case b's 16 sign combinations.
 
 Each extension is one switch on top of the case it targets (b: mass estimate and Cartesian integral, with the
-tension from the winch observer or from a load cell; c: the platform IMU; e: the torque observer), next to the
-case as the paper has it and to the diagnostic that isolates the effect the extension targets. The report
-(`tethered-sim cases`) runs the target runs (runs.RUNS b_ext, b_ext_winch, c_ext, e_ext), the sign combinations
+tension from the winch observer or from a load cell; c: the platform IMU with the one-beyond chains; e: the
+torque observer), next to the case as the paper has it and to the diagnostic that isolates the effect the
+extension targets. The report (`tethered-sim cases`) runs the target runs (runs.RUNS b_ext, b_ext_winch, c_ext, e_ext), the sign combinations
 and the cause diagnostics (scans.py) and measures their claims (claims.py, variant "extension"); the figures are
 the claims' (measures.run_figures, after metrics.settle_time). Targets (fixed, as the claims'): position
 <= 0.05 m, tension <= 0.25 N, yaw <= 2 deg (c), no slack.
@@ -18,7 +18,7 @@ import itertools
 from ..config import NOISE, load_config
 from .measures import run_figures
 
-__all__ = ["MASS", "CART", "LOAD_CELL", "TORQUE", "IMU", "STATE", "FLAT_ROAD", "NOISY", "SWITCHES", "RUNS",
+__all__ = ["MASS", "CART", "LOAD_CELL", "TORQUE", "IMU", "ONE_BEYOND", "STATE", "FLAT_ROAD", "NOISY", "SWITCHES", "RUNS",
            "SIGN_SOURCES", "SIGN_PARAMETERS", "sign_tags", "sign_sets", "sign_name", "SIGN_RUNS", "run_named"]
 
 MASS = ["controller.mass_estimate=true"]
@@ -26,6 +26,8 @@ CART = ["controller.cartesian_integral=true"]
 LOAD_CELL = ["observer.tension_source='load_cell'"]
 TORQUE = ["controller.torque_observer=true"]
 IMU = ["controller.platform_imu=true"]
+#: the platform-IMU observer's chains one derivative beyond the highest the law reads (derivation/extensions.py)
+ONE_BEYOND = ["observer.platform_observer_chains='one_beyond'"]
 STATE = ["sim.feedback='state'"]
 FLAT_ROAD = ["platform.road.bump_amplitude=0.0", "platform.road.roll_amplitude=0.0",
              "platform.road.turn_amplitude=0.0", "platform.road.slope_amplitude=0.0"]
@@ -36,7 +38,7 @@ NOISY = [f"sensors.{name}.{k}={v!r}" for name, spec in NOISE.items() for k, v in
     ["sim.mode='sampled'", "observer.attitude_filter_gain=1.0"] + NEW_SENSOR_NOISE
 
 #: the switches of each extension target, as --set items (the claim rows name them)
-SWITCHES = {"b": MASS + CART + LOAD_CELL, "b_winch": MASS + CART, "c": IMU, "e": TORQUE}
+SWITCHES = {"b": MASS + CART + LOAD_CELL, "b_winch": MASS + CART, "c": IMU + ONE_BEYOND, "e": TORQUE}
 
 #: name -> (case, --set items, label); "target" runs are the extension rows, the others references and diagnostics
 RUNS = {
@@ -52,10 +54,13 @@ RUNS = {
     "b_ext_winch_noisy": ("b", MASS + CART + NOISY, "b + extensions (winch observer), noise of d"),
     "b_ext_noisy": ("b", MASS + CART + LOAD_CELL + NOISY, "b + extensions (load cell), noise of d"),
     "c": ("c", [], "c as in the paper (bumpy road, derivatives above v_C, w_C zeroed)"),
-    "c_ext": ("c", IMU, "c + platform IMU observer  [target]"),
+    "c_ext": ("c", IMU + ONE_BEYOND, "c + platform IMU observer, one-beyond chains  [target]"),
+    "c_ext_third_order": ("c", IMU, "c + platform IMU observer, third-order chains (the previous estimator)"),
     "c_flat": ("c", FLAT_ROAD, "diagnostic: c on a straight flat road"),
-    "c_flat_ext": ("c", FLAT_ROAD + IMU, "diagnostic: c on a straight flat road + platform IMU observer"),
-    "c_ext_noisy": ("c", IMU + NOISY, "c + platform IMU observer, noise of d"),
+    "c_flat_ext": ("c", FLAT_ROAD + IMU + ONE_BEYOND,
+                   "diagnostic: c on a straight flat road + platform IMU observer, one-beyond chains"),
+    "c_ext_noisy": ("c", IMU + ONE_BEYOND + NOISY, "c + platform IMU observer, one-beyond chains, noise of d"),
+    "c_ext_third_order_noisy": ("c", IMU + NOISY, "c + platform IMU observer, third-order chains, noise of d"),
     "e": ("e", [], "e as in the paper (5 cm offset)"),
     "e_ext": ("e", TORQUE, "e + torque observer  [target]"),
     "e_state": ("e", STATE, "diagnostic: e, state feedback"),

@@ -67,7 +67,14 @@ CAUSES = (
      SWITCHES["b"] + sign_sets(_WORST) + ["truth.J_W_scale=1.0"]),
     ("c_exact_to_second", "c", "no IMU: the exact v_C_dot, v_C_ddot, w_C_dot, w_C_ddot, third derivatives zeroed "
      "(controller.platform_derivatives = 2)", "c", ["controller.platform_derivatives=2"]),
-    ("c_ext_state", "c", "extension (platform IMU), state feedback (no observer)", "c", IMU + STATE),
+    # case c's extension with the previous estimator (the platform IMU's third-order chains), which missed by 0.8 mm
+    ("c_ext_state", "c", "the platform IMU with third-order chains (the previous estimator), state feedback "
+     "(no observer)", "c", IMU + STATE),
+    ("c_ext_third_order", "c", "the platform IMU with third-order chains (the previous estimator)", "c", IMU),
+    ("c_exact_to_third", "c", "no IMU: every platform derivative exact (controller.platform_derivatives = 3), "
+     "what any estimator of them can reach", "c", ["controller.platform_derivatives=3"]),
+    ("c_ext_one_beyond_state", "c", "extension (platform IMU, one-beyond chains), state feedback (no observer)", "c",
+     SWITCHES["c"] + STATE),
     ("faithful_w8_exact_start", "f", "faithful baseline, w_p = 8, case a without initial errors, noise-free", "a",
      faithful_sets(8.0) + _EXACT_START + ["initial.q_error=[0.0, 0.0, 0.0]"] + CONTINUE),
 )

@@ -33,13 +33,14 @@ def _par(cfg: dict) -> np.ndarray:
         k_mass=o["mass_rate"], omega_winch=o["winch_observer_bandwidth"],
         cartesian_integral=float(c["cartesian_integral"]), torque_observer=float(c["torque_observer"]),
         omega_torque=o["torque_observer_bandwidth"], platform_imu=float(c["platform_imu"]),
-        omega_platform=o["platform_observer_bandwidth"])
+        omega_platform=o["platform_observer_bandwidth"],
+        platform_chains=float(o["platform_observer_chains"] == "one_beyond"))
 
 
 def _state(c0: np.ndarray, x0: np.ndarray, exact0: np.ndarray, m_nom: float) -> np.ndarray:
     """The extensions' initial state: the winch observer at the observer's (l, l_dot) and the planned tension,
     the nominal mass, no integral, the torque observer at the initial rate and no disturbance, the platform
-    observer at the first noise-free IMU reading (v_C_dot, omega_C) with zero higher derivatives."""
+    observer at the first noise-free IMU reading (v_C_dot, omega_C) with zero higher derivatives (every chain)."""
     z = Z_HAT.split(C.split(c0)["z_hat"])
     e = EXO.split(exact0)
     p = PLATFORM.split(e["platform"])
@@ -48,7 +49,8 @@ def _state(c0: np.ndarray, x0: np.ndarray, exact0: np.ndarray, m_nom: float) -> 
         z_winch=[z["l"][0], z["l_dot"][0], YD.split(e["yd"])["f_L"][0]], m_hat=m_nom, s_cart=zeros,
         w_dob=X.split(x0)["w_R"], tau_d=zeros,
         z_platform=layout("z_platform").pack(v_C_dot=p["v_C_dot"], v_C_ddot=zeros, v_C_dddot=zeros,
-                                             w_C=p["w_C"], w_C_dot=zeros, w_C_ddot=zeros))
+                                             w_C=p["w_C"], w_C_dot=zeros, w_C_ddot=zeros, v_C_d4=zeros,
+                                             w_C_dddot=zeros, w_C_d4=zeros))
     n_meas = layout("meas_extra").size
     return np.concatenate([ext, np.zeros(n_meas)])
 
