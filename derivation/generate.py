@@ -142,6 +142,8 @@ def build_functions() -> dict[str, list[ca.Function]]:
         "exo": exo.build(),                 # the exogenous inputs in closed form (derivation/exo.py)
         # the truth models of derivation/truths.py: their steps and their rates alone (for the tests)
         "truths": step.build(fn, truths=step.NEW_TRUTHS) + [T(fn).rates_function() for T in step.NEW_TRUTHS],
+        # the controller variants (extended law, faithful baseline) on the truth models: steps only, no batch kernels
+        "truths_ext": step_ext.build_truths(fn),
     }
 
 
@@ -187,7 +189,7 @@ def _exo_reads(f: ca.Function) -> dict:
 def manifest(groups: dict[str, list[ca.Function]], stamp: str) -> dict:
     """The manifest of generated files: every function's signature, layouts and op count, the layouts."""
     funcs = {}
-    steps = {f.name(): f for g in ("step", "step_ext", "truths") for f in groups[g] if f.name().startswith("step_")}
+    steps = {f.name(): f for g in ("step", "step_ext", "truths", "truths_ext") for f in groups[g] if f.name().startswith("step_")}
     for module, fs in groups.items():
         for f in fs:
             funcs[f.name()] = {

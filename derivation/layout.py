@@ -238,13 +238,19 @@ LOG_SEGMENTS = _layout("log_segments", "log_elastic, then the tension at the veh
                        "distance of a node from the chord winch-attachment point) [m]",
                        *LOG_ELASTIC.blocks, ("f_L_vehicle", 1), ("sag", 1))
 
+# the extended law (derivation/step_ext.py) on a truth model: the truth's log row, then the extensions' state at t
+# (the blocks of log_ext after log's); keyed by the truth's log layout
+LOG_EXT_TRUTHS = {lay.name: _layout("log_ext" + lay.name[len("log"):], f"{lay.name}, then the extensions' state at t "
+                                    "(ext_state): the extended law's log on that truth", *lay.blocks, *EXT_STATE.blocks)
+                  for lay in (LOG_RIGIDX, LOG_ELASTIC, LOG_SEGMENTS)}
+
 LAYOUTS = (X_BAR, PLATFORM, PARAMS, TRUTH_PARAMS, YD, GAINS, BASELINE_GAINS, U_BAR, U,
            X, COMP, Z_HAT, MEAS, C, EXO, NOISE, PAR, FLAGS, LOG, DIAG,
            FAITHFUL_GAINS, Z_WINCH, Z_PLATFORM, EXT_STATE, MEAS_EXTRA, EXT_PAR, MEAS_EXT, C_EXT, NOISE_EXT, PAR_EXT,
            FLAGS_EXT, LOG_EXT,
            PLATFORM_ROAD, PLATFORM_LINE, PLATFORM_SHIP, PLATFORM_HOVER, PLAN_TASK,
            TETHER_PARAMS, ACTUATOR_PARAMS, AIR_PARAMS, X_RIGIDX, X_ELASTIC, X_SEGMENTS,
-           LOG_RIGIDX, LOG_ELASTIC, LOG_SEGMENTS)
+           LOG_RIGIDX, LOG_ELASTIC, LOG_SEGMENTS, *LOG_EXT_TRUTHS.values())
 
 # stop codes of the step (bit sum)
 CODES = {"slack": 1, "thrust": 2, "singular": 4, "nonfinite": 8}

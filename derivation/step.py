@@ -24,8 +24,8 @@ from __future__ import annotations
 
 import casadi as ca
 
-from .layout import (C, CODES, COMP, DIAG, EXO, FLAGS, LOG, MEAS, NOISE, PAR, PARAMS, PLATFORM, TRUTH_PARAMS, U,
-                     U_BAR, X, YD, Z_HAT)
+from .layout import (C, CODES, COMP, DIAG, EXO, FLAGS, LOG, LOG_EXT, LOG_EXT_TRUTHS, MEAS, NOISE, PAR, PARAMS, PLATFORM,
+                     TRUTH_PARAMS, U, U_BAR, X, YD, Z_HAT)
 from .tether import quat_rate
 from .truths import NEW_TRUTHS
 
@@ -40,12 +40,24 @@ BATCHED: set[str] = set()
 PART_LAYOUTS: dict[str, dict] = {}
 
 
+def log_layout(K, T):
+    """The log layout of controller K on truth T: the controller's (log, or log_ext for the extended law) when
+    the truth has no log blocks of its own, the truth's when the controller's log is log, else (the extended
+    law on a truth model) the truth's followed by the extensions' blocks (layout.LOG_EXT_TRUTHS)."""
+    if T.log is LOG:
+        return K.log
+    if K.log is LOG:
+        return T.log
+    if K.log is not LOG_EXT:
+        raise ValueError(f"no log layout of controller log {K.log.name} on truth log {T.log.name}")
+    return LOG_EXT_TRUTHS[T.log.name]
+
+
 def _port_layouts(K, T) -> dict:
-    """The layouts of a step's inputs and outputs; the truth model decides the layout of x (and of the log, when
-    it has blocks of its own: the truths of derivation/truths.py run with the controllers whose log is log),
-    the controller those of c, noise, par, flags and log."""
+    """The layouts of a step's inputs and outputs; the truth model decides the layout of x (and, with the
+    controller, of the log: log_layout), the controller those of c, noise, par, flags."""
     return {"x": T.x, "c": K.c, "exo_a": EXO, "exo_b": EXO, "exo_c": EXO, "noise": K.noise, "par": K.par,
-            "flags": K.flags, "x_next": T.x, "c_next": K.c, "log": K.log if T.log is LOG else T.log, "diag": DIAG}
+            "flags": K.flags, "x_next": T.x, "c_next": K.c, "log": log_layout(K, T), "diag": DIAG}
 
 
 def quat_R(q):
@@ -210,7 +222,8 @@ class RigidTruth:
         """(l, phi, delta) the winch and gimbal encoders read: the link coordinates."""
         return q[0], q[1], q[2]
 
-    def log_row(self, log, x, u, E, P):
+    def log_row(self, log, x, u, E, P, base=LOG, out=None):
+        """The log row (no blocks of its own: the controller's, layout `base`)."""
         return log
 
 
@@ -244,17 +257,18 @@ TRUTHS = (RigidTruth, *NEW_TRUTHS)
 TRUTH_CONTROLLERS = (Decoupling, Baseline)
 
 
-def build(fn: dict[str, ca.Function], controllers=CONTROLLERS, truths=(RigidTruth,)) -> list[ca.Function]:
+def build(fn: dict[str, ca.Function], controllers=CONTROLLERS, truths=(RigidTruth,),
+          truth_controllers=TRUTH_CONTROLLERS) -> list[ca.Function]:
     """Step functions for every controller and truth (the baseline's when it is generated). The parts of
     a step (stage, sample_update, ...) are returned for today's rigid truth only (tests and tools read
     them); the other truths' steps are flat SX functions that need nothing else, generated for the
-    controllers of TRUTH_CONTROLLERS."""
+    controllers of `truth_controllers` (derivation/step_ext.py passes its own)."""
     out = []
     for K in controllers:
         if K is Baseline and "baseline" not in fn:
             continue
         for T in truths:
-            if T is not RigidTruth and K not in TRUTH_CONTROLLERS:
+            if T is not RigidTruth and K not in truth_controllers:
                 continue
             parts, steps = _build_kind(fn, K(fn), T(fn))
             out += (parts if T is RigidTruth else []) + steps
@@ -326,8 +340,10 @@ def _build_kind(fn, K, T) -> list[ca.Function]:
     q_att_dot = attitude_filter_rate(q_att, R_meas, gyro(meas), P["k_att"])
     c_dot = K.c.cat(comp=K.comp_rate(comp, held), z_hat=z_dot, s_int=xi, u_hold=ca.SX.zeros(5),
                     meas=ca.SX.zeros(12), q_att=q_att_dot, **K.extra_rates(S, meas, u, x_used, ctx, E, P))
+    log_lay = log_layout(K, T)
     log = T.log_row(K.log.cat(x=T.base_x(x), q=q, q_dot=q_dot, f_L=f_L, psi=psi_of(R_R), u=u, z_hat=z_hat, w_8=w8,
-                              psi_hat=psi_of(R_hat), **K.extra_log(S)), x, _truth_input(u, P), E, P)
+                              psi_hat=psi_of(R_hat), **K.extra_log(S)), x, _truth_input(u, P), E, P,
+                    base=K.log, out=log_lay)
     diag = DIAG.cat(f_L=f_L, f_R=U.split(u)["f_R"], l=q[0], cos_delta=ca.cos(q[2]), w_8=w8, s1_x_h=s1h)
     stage = ca.Function("stage" + suffix, [x, c, exo, noise, par, *extra], [x_dot, c_dot, log, diag, u],
                         ["x", "c", "exo", "noise", "par", *extra_names], ["x_dot", "c_dot", "log", "diag", "u"],
@@ -378,20 +394,30 @@ def _build_kind(fn, K, T) -> list[ca.Function]:
     applied = ca.Function("applied" + suffix, [c], [K.applied(comp, u_hold, 0)])
     fns = [stage, update, held_stage, advance, applied]
     log_row = None
-    if T.log is not LOG:                 # the truth's own log blocks after log's (sampled step)
-        lg = LOG.sym("log")
+    if T.log is not LOG:                 # the truth's own log blocks after the controller's (sampled step)
+        lg = K.log.sym("log")
         log_row = ca.Function("log_row" + suffix, [lg, x, exo, par, c],
-                              [T.log_row(lg, x, _truth_input(K.applied(comp, u_hold, 0), P), E, P)], {"cse": True})
+                              [T.log_row(lg, x, _truth_input(K.applied(comp, u_hold, 0), P), E, P, base=K.log,
+                                         out=log_lay)], {"cse": True})
         fns.append(log_row)
     if T.pre_step is not None:
         fns.append(T.pre_step)
     for f in fns + ([T.rates_function()] if hasattr(T, "rates_function") else []):
         PART_LAYOUTS[f.name()] = {"c": K.c, "noise": K.noise, "par": K.par, "flags": K.flags,
-                                  "log": K.log if T.log is LOG else T.log, "x": T.x, "x_pre": T.x}
+                                  "log": log_lay, "x": T.x, "x_pre": T.x}
     steps = _steps(suffix, K, T, stage, update, held_stage, advance, applied, log_row)
     if K.inputs:                     # an external controller: what it reads, as one flat function
         steps.append(_expanded(sense))
     return fns, steps
+
+
+def _truth_par(K, par):
+    """The run parameters in the layout par the truth's functions take (an extended controller's par: its
+    first blocks, by name)."""
+    if K.par is PAR:
+        return par
+    P = K.par.split(par)
+    return PAR.cat(**{b: P[b] for b in PAR.names()})
 
 
 def _truth_input(u, P):
@@ -431,7 +457,7 @@ def _steps(suffix, K, T, stage, update, held, advance, applied, log_row=None):
         """The state the RK4 starts from: the truth's update at the step start (segments), else x."""
         if T.pre_step is None:
             return x_in
-        return T.pre_step(x_in, _truth_input(applied(c_now), PAR.split(par)), ea, ec, par, dt)
+        return T.pre_step(x_in, _truth_input(applied(c_now), K.par.split(par)), ea, ec, _truth_par(K, par), dt)
 
     names_in = ["x", "c", "exo_a", "exo_b", "exo_c", "noise", "par", "dt"]
     names_out = ["x_next", "c_next", "log", "code", "diag"]

@@ -26,6 +26,7 @@ from . import extensions as X
 from .layout import (C, C_EXT, COMP, EXT_PAR, EXT_STATE, FLAGS_EXT, LOG, LOG_EXT, MEAS, MEAS_EXT, MEAS_EXTRA,
                      NOISE_EXT, PAR_EXT, PARAMS, PLATFORM, TRUTH_PARAMS, U, U_BAR, YD)
 from .step import Baseline, Decoupling, build as build_controllers
+from .truths import NEW_TRUTHS
 
 
 def _with_mass(params, m):
@@ -150,6 +151,15 @@ def build(fn: dict[str, ca.Function]) -> list[ca.Function]:
     of, stage_*, sample_update_*, ..., are not written: only the steps run, and the parts would double the
     file's compile time)."""
     return [f for f in build_controllers(fn, CONTROLLERS) if f.name().startswith(("step_", "chunk_"))]
+
+
+def build_truths(fn: dict[str, ca.Function]) -> list[ca.Function]:
+    """Step and chunk functions of the controller variants on the truth models of derivation/truths.py
+    (generated/truths_ext.c; scalar only: no lane-batched kernels). The extended law's log there is the
+    truth's log row followed by the extensions' state (layout.LOG_EXT_TRUTHS), the faithful baseline's the
+    truth's log row."""
+    return [f for f in build_controllers(fn, CONTROLLERS, truths=NEW_TRUTHS, truth_controllers=CONTROLLERS)
+            if f.name().startswith(("step_", "chunk_"))]
 
 
 assert C_EXT.blocks[:len(C.blocks)] == C.blocks and LOG_EXT.blocks[:len(LOG.blocks)] == LOG.blocks

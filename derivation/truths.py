@@ -81,9 +81,11 @@ class _ExtendedTruth:
     def _extra_log(self, x, u, E, P) -> dict:
         return {"u_applied": self.applied(x, u, P), "wind": E["wind"]}
 
-    def log_row(self, log, x, u, E, P):
-        """The truth's log row: log's blocks, then the truth's own."""
-        return self.log.cat(**LOG.split(log), **self._extra_log(x, u, E, P))
+    def log_row(self, log, x, u, E, P, base=LOG, out=None):
+        """The truth's log row: the controller's log blocks (layout `base`: log, or log_ext for the extended law),
+        then the truth's own, in the layout `out` (default: the truth's log; the extended law's: log_ext_<truth>,
+        derivation/layout.py LOG_EXT_TRUTHS)."""
+        return (out or self.log).cat(**base.split(log), **self._extra_log(x, u, E, P))
 
     def rates_function(self) -> ca.Function:
         """rates<name>(x, u, exo, par) -> (x_dot, f_L, acc, u_applied): the truth alone, as generated for the

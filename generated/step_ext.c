@@ -1,6 +1,6 @@
 /* GENERATED FILE -- DO NOT EDIT.
  * Generated from derivation/step_ext.py by `make generate` (python -m derivation.generate).
- * stamp: de013e3e7237ac5e (sympy 1.14.0, casadi 3.8.2)
+ * stamp: 43a5e0b466636d94 (sympy 1.14.0, casadi 3.8.2)
  * Functions (inputs -> outputs, dense column vectors, doubles):
  *   step_continuous_ext(x[13], c[74], exo_a[78], exo_b[78], exo_c[78], noise[19], par[71], dt[1]) -> (x_next[13], c_next[74], log[65], code[1], diag[6]); 14864 arithmetic ops
  *   step_sampled_ext(x[13], c[74], exo_a[78], exo_b[78], exo_c[78], noise[19], par[71], dt[1], flags[20], T_c[1]) -> (x_next[13], c_next[74], log[65], code[1], diag[6]); 6539 arithmetic ops

@@ -22,9 +22,10 @@ def test_boundaries_are_the_first_lost_and_slack_values():
     assert b["lost_at"] == values[3] and b["slack_at"] == values[5] and not b["nominal_lost"]
 
 
-def test_the_new_controllers_are_scanned_and_run_where_they_have_a_step(tmp_path):
-    """ours + extensions and the faithful baseline are in the scan; on the rigid truth (accel_bias) they run
-    through the engine, on the [truth.*] models the schema refuses them and the row says why."""
+def test_the_new_controllers_are_scanned_and_run_on_every_factor(tmp_path):
+    """ours + extensions and the faithful baseline are in the scan and run on every factor: on the rigid truth
+    (accel_bias) and on the [truth.*] models (their steps of derivation/step_ext.py build_truths); the not-run row
+    (a setting the schema refuses) keeps its form (test_boundaries_of_the_extended_law_are_computed_the_same_way)."""
     out = tmp_path / "rob"
     assert main(["robustness", "--out", str(out), "--duration", "0.3", "--no-plots"]) == 0
     data = json.loads((out / "robustness.json").read_text())
@@ -35,9 +36,9 @@ def test_the_new_controllers_are_scanned_and_run_where_they_have_a_step(tmp_path
         assert all(isinstance(r["lost"], bool) and isinstance(r["slack"], bool) for r in rigid)
         b = next(x for x in data["boundaries"] if x["factor"] == "accel_bias" and x["controller"] == c)
         assert b["run"]
-        for r in data["runs"]:
-            if r["controller"] == c and r["factor"] != "accel_bias" and not r["run"]:
-                assert r["status"].startswith("not run: ") and r["lost"] is None and r["slack"] is None
+        mine = [r for r in data["runs"] if r["controller"] == c]
+        assert {r["factor"] for r in mine} == set(robustness.FACTORS) and all(r["run"] for r in mine)
+        assert all(x["run"] for x in data["boundaries"] if x["controller"] == c)
 
 
 def test_boundaries_of_the_extended_law_are_computed_the_same_way():

@@ -533,3 +533,109 @@ def test_wind_inputs_block_by_block_equal_one_block():
     for k0, n, e_int, e_half in blocks:
         assert np.array_equal(e_int, whole.E_int[k0:k0 + n + 1, w]) and np.array_equal(e_half, whole.E_half[k0:k0 + n, w])
     assert len(blocks) > 2 and whole.E_int[:, w].std(axis=0)[0] > 0
+
+
+# ---- the extended law and the faithful baseline on the truth models (derivation/step_ext.py build_truths) -----
+
+EXT_ON = ["controller.integral=true", "controller.mass_estimate=true", "observer.tension_source='load_cell'",
+          "controller.cartesian_integral=true", "controller.torque_observer=true"]     # robustness.EXTENSION
+FAITHFUL = ["controller.kind='faithful_baseline'"]
+
+
+def test_variants_on_the_rigid_truth_keep_their_rigid_steps():
+    """With every truth model off the extended law and the faithful baseline run their rigid-truth steps (the
+    new compositions are not used: those runs are the ones before, tests/test_extensions.py, test_golden.py)."""
+    from tethered_sim.sim import step_name
+
+    assert step_name(load_config(sets=EXT_ON)) == "continuous_ext"
+    assert step_name(load_config(sets=FAITHFUL + ["sim.mode='sampled'"])) == "sampled_faithful"
+    assert step_name(load_config(sets=EXT_ON + ["truth.tether.kind='elastic'"])) == "continuous_ext_elastic"
+    assert step_name(load_config(sets=FAITHFUL + ["truth.wind.enabled=true"])) == "continuous_faithful_rigidx"
+    assert step_name(load_config(sets=EXT_ON + ["truth.tether.kind='segments'", "sim.mode='sampled'"])) \
+        == "sampled_ext_segments"
+
+
+def test_truth_models_still_refuse_a_controller_outside_the_step():
+    with pytest.raises(ConfigError, match="controller.kind: the truth models"):
+        load_config(sets=["truth.tether.kind='elastic'", "controller.kind='python'", "sim.mode='sampled'"])
+
+
+def test_extended_log_layouts_are_the_truths_then_the_extensions():
+    """log_ext_<truth>: the truth's log row, then ext_state (derivation/layout.py LOG_EXT_TRUTHS), the layout of the
+    extended law's steps on that truth; the faithful baseline's log is the truth's."""
+    fns = manifest()["functions"]
+    for truth in ("rigidx", "elastic", "segments"):
+        lay, t, ext = layout(f"log_ext_{truth}"), layout(f"log_{truth}"), layout("ext_state")
+        assert lay.blocks == t.blocks + ext.blocks
+        for mode in ("continuous", "sampled"):
+            assert fns[f"step_{mode}_ext_{truth}"]["layouts"]["log"] == lay.name
+            assert fns[f"chunk_{mode}_ext_{truth}"]["layouts"]["par"] == "par_ext"
+            assert fns[f"step_{mode}_faithful_{truth}"]["layouts"]["log"] == t.name
+
+
+@pytest.mark.parametrize("truth, mode", [(["truth.tether.kind='elastic'"], "continuous"),
+                                         (["truth.tether.kind='segments'"], "sampled"),
+                                         (["truth.actuators.enabled=true", "truth.wind.enabled=true",
+                                           "truth.wind.mean=[1.0, 0.0, 0.0]", "sim.feedback='state'"], "continuous")])
+def test_extended_step_with_every_switch_off_on_a_truth_model_is_the_laws_bit_for_bit(truth, mode, monkeypatch):
+    """The composition of Extended with a truth model: every switch off, it computes the law's step on that truth
+    exactly (log, truth columns and statistics), and it logs the extensions' state as well as the truth's."""
+    from tethered_sim.sim import extensions as sim_ext, step_name
+
+    cfg = load_config(sets=["sim.duration=2", "sim.on_slack='continue'", f"sim.mode='{mode}'"] + truth)
+    law = run_simulation(cfg)
+    monkeypatch.setattr(sim_ext, "enabled", lambda c: True)
+    assert "_ext_" in step_name(cfg)
+    ext = run_simulation(cfg)
+    assert law.status == ext.status == "ok"
+    assert np.array_equal(law.log, ext.log)
+    assert law.extra.keys() == ext.extra.keys() and law.extra and all(
+        np.array_equal(law.extra[k], ext.extra[k]) for k in law.extra)
+    assert law.extension is None and set(ext.extension) == set(layout("ext_state").names())
+    assert {k: law.metrics[k] for k in ("tether", "actuators", "wind") if k in law.metrics} == \
+        {k: ext.metrics[k] for k in ("tether", "actuators", "wind") if k in ext.metrics}
+
+
+def _variant_rigid_limit(ctl, mode, dt=0.0005, eas=RIGID_LIMIT_EA):
+    base = ["sim.duration=5", f"sim.dt={dt}", f"sim.log_every={int(round(0.01 / dt))}", "sim.on_slack='continue'",
+            f"sim.mode='{mode}'"] + ctl
+    rigid = run_simulation(load_config(sets=base))
+    runs = {ea: run_simulation(load_config(sets=base + ["truth.tether.kind='elastic'", f"truth.tether.ea={ea}"]))
+            for ea in eas}
+    assert rigid.status == "ok" and all(r.status == "ok" for r in runs.values())
+    late = rigid.log[:, col("t")] >= 1.0
+
+    def err(name):
+        return [np.max(np.abs(runs[ea].log[late, col(name)] - rigid.log[late, col(name)])) for ea in eas]
+    return rigid, runs, err
+
+
+@pytest.mark.parametrize("mode", ["continuous", "sampled"])
+def test_extended_law_on_a_stiff_elastic_tether_converges_to_the_rigid_run(mode):
+    """The extended law (robustness.EXTENSION's switches) on the elastic tether tends to its rigid-truth run as
+    1/ea, like the paper's law (test_elastic_tether_converges_to_the_rigid_link_at_rate_one): l, f_L and the
+    extensions' state (the winch observer, the Cartesian integral) shrink with ea, l and f_L at slope -1 within
+    0.15 (measured: -0.99, -1.00)."""
+    rigid, runs, err = _variant_rigid_limit(EXT_ON, mode)
+    for name in ("l", "f_L"):
+        e = err(name)
+        assert e[0] > e[1] > e[2], (name, e)
+        slope = np.polyfit(np.log(RIGID_LIMIT_EA), np.log(e), 1)[0]
+        assert abs(slope + 1) < 0.15, (name, e, slope)
+    for block in ("z_winch", "s_cart"):
+        e = [np.max(np.abs(runs[ea].extension[block] - rigid.extension[block])) for ea in RIGID_LIMIT_EA]
+        assert e[0] > e[1] > e[2], (block, e)
+
+
+def test_faithful_baseline_on_a_stiff_elastic_tether_converges_to_the_rigid_run():
+    """The faithful baseline on the elastic tether tends to its rigid run: l as 1/ea (slope -1 within 0.15;
+    measured -0.96), f_L shrinking with ea but with a floor at the stiffest tether (1.0e-4 N at ea = 1e5,
+    sim.dt = 0.5 ms) that is a step-size effect (the baselines' attitude uses the thrust of the previous step, a
+    one-step delay against the axial mode): it shrinks when sim.dt halves (measured 5.5e-5 N at 0.25 ms)."""
+    _, _, err = _variant_rigid_limit(FAITHFUL, "continuous")
+    e = err("l")
+    assert e[0] > e[1] > e[2] and abs(np.polyfit(np.log(RIGID_LIMIT_EA), np.log(e), 1)[0] + 1) < 0.15, e
+    f = err("f_L")
+    assert f[0] > f[1] > f[2], f
+    _, _, err_fine = _variant_rigid_limit(FAITHFUL, "continuous", dt=0.00025, eas=(RIGID_LIMIT_EA[-1],))
+    assert err_fine("f_L")[0] < 0.75 * f[2], (f, err_fine("f_L"))

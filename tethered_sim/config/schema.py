@@ -201,14 +201,11 @@ def _check_rules(cfg: dict) -> None:
 def _check_truth_rules(flat: dict) -> None:
     """Cross-key rules of [truth.tether], [truth.actuators] and [truth.wind] (issue 14)."""
     models = (flat["truth.tether.kind"] != "rigid" or flat["truth.actuators.enabled"] or flat["truth.wind.enabled"])
-    if models and flat["controller.kind"] not in ("decoupling", "baseline"):
+    # generated steps on the truth models: the law (with or without the extensions) and both baselines
+    if models and flat["controller.kind"] not in ("decoupling", "baseline", "faithful_baseline"):
         raise ConfigError(f"controller.kind: the truth models ([truth.tether] kind other than rigid, [truth.actuators], "
-                          f"[truth.wind]) run with decoupling or baseline, got {flat['controller.kind']!r}")
-    for key in EXTENSIONS:
-        if models and flat[key]:
-            raise ConfigError(f"{key}: the extensions run on the rigid truth; the truth models ([truth.tether] kind "
-                              "other than rigid, [truth.actuators], [truth.wind]) run with the paper's law and the "
-                              "baseline")
+                          f"[truth.wind]) run with decoupling, baseline or faithful_baseline, got "
+                          f"{flat['controller.kind']!r}")
     dt = flat["sim.dt"]
     for key in ("truth.actuators.rotor_time_constant", "truth.actuators.winch_time_constant"):
         tau = flat[key]

@@ -11,10 +11,9 @@ unmodelled force d = m_R b does to the observer alone (the specific force it can
 untouched.
 Each setting runs for our law (as the paper has it, and with case b's integral term), our law with the
 extensions beyond the paper (EXTENSION), the hierarchical baseline with high and low gains (controller.kind =
-baseline) and the faithful baseline (controller.kind = faithful_baseline). The extensions and the faithful
-baseline have generated steps on the rigid truth only (the schema refuses them with [truth.*] models): their
-settings on the elastic tether, the actuators and the wind are recorded as not run, with the schema's reason,
-and run as soon as the steps exist. A run loses tracking when,
+baseline) and the faithful baseline (controller.kind = faithful_baseline), on every factor (the extended law's
+and the faithful baseline's steps on the truth models: derivation/step_ext.py build_truths). A setting the
+schema refuses would be recorded as not run, with the schema's reason. A run loses tracking when,
 after metrics.settle_time, the vehicle's position in the platform frame is more than POSITION_LIMIT from
 the desired one or the tension more than TENSION_LIMIT from the desired one, or when it stops; it goes
 slack when the tether's tension is zero at some step (or, on the rigid truth, when the run stops because the
@@ -166,7 +165,7 @@ def evaluate(s: Setting, result, settle: float) -> dict:
 
 def run_settings(items: list[Setting], progress=None) -> tuple[list[dict], float]:
     """Every setting through sim.batch.run_batch (the lane-batched kernels, one by one for the steps without
-    one); a setting the schema refuses (a controller without a generated step on the truth models) gives a
+    one); a setting the schema refuses (e.g. a controller without a generated step on the truth models) gives a
     not-run row with the schema's message. (rows in the order of `items`, wall time [s])."""
     from ..sim.batch import run_batch
 

@@ -62,9 +62,9 @@ def append_blocks(cfg: dict, par, c0, x0, exact0, nominal) -> tuple:
 
 
 def extension_log(step_logs: np.ndarray, log_layout) -> dict | None:
-    """{block: rows} of the extensions' state in a step log of layout log_ext (None for the other steps)."""
-    if log_layout.name != "log_ext":
-        return None
+    """{block: rows} of the extensions' state in a step log of the extended law (layout log_ext, or
+    log_ext_<truth> on a truth model: the blocks of ext_state by name; None for the other steps)."""
     state = layout("ext_state")
-    cols = step_logs[:, log_layout.size - state.size:]
-    return {b: np.array(v) for b, v in state.split(cols).items()}
+    if not all(b in log_layout for b in state.names()):
+        return None
+    return {b: np.array(step_logs[:, log_layout[b]]) for b in state.names()}

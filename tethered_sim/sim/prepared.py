@@ -252,7 +252,8 @@ def step_name(cfg: dict) -> str:
     """The generated step a config runs: continuous | sampled, the controller's suffix (_baseline, _faithful,
     _external for a Python controller, _user for a compiled one), _ext when an extension beyond the paper is on
     (tethered_sim.sim.extensions: the extended law's step) and the truth model's ([truth.*]: sim.truth.truth_suffix;
-    the schema allows truth models with the law and the baseline only)."""
+    the schema allows truth models with the law, its extensions and the baselines, not with a Python or compiled
+    controller)."""
     return (("sampled" if cfg["sim"]["mode"] == "sampled" else "continuous")
             + _CONTROLLER_STEPS[cfg["controller"]["kind"]] + ("_ext" if extensions.enabled(cfg) else "")
             + truth_models.truth_suffix(cfg))
@@ -317,8 +318,9 @@ def prepare(cfg: dict, platform=None, trajectory=None) -> Prepared:
     if layouts["x"].size != x0.size:                 # a truth model with states of its own (sim.truth)
         plan_t = np.arange(0, n_steps + 1, max(1, int(round(PLAN_CHECK_PERIOD / dt)))) * dt
         l_min = float(np.min(inputs.exact(plan_t)[:, EXO["yd"]][:, YD["l"].start]))
-        truth_models.check_step(cfg, l_min, PAR.split(par)["params_truth"])
-        u0 = truth_models.initial_input(C.split(c0)["u_hold"], nom.r_W / tru.r_W)
-        x0 = truth_models.extend_state(cfg, layouts["x"], x0, u0, exact0, PAR.split(par))
+        P = layouts["par"].split(par)                # par, or par_ext: par's blocks first (by name)
+        truth_models.check_step(cfg, l_min, P["params_truth"])
+        u0 = truth_models.initial_input(layouts["c"].split(c0)["u_hold"], nom.r_W / tru.r_W)
+        x0 = truth_models.extend_state(cfg, layouts["x"], x0, u0, exact0, P)
     return Prepared(cfg, dt, n_steps, chunk, function, inputs, T_c, par, x0, c0, tru, nom, layouts,
                     log_every(cfg), library)
