@@ -18,7 +18,8 @@ Sections:
   6. sweeps: lane-batched kernel vs scalar loops, campaign throughput (fixed and varied platform);
   7. set-up and memory: the sampled task end to end vs its loop alone, the exogenous inputs per instant
      (numpy jets vs generated kernels), peak RSS of sampled runs of 60 s to 1 h in fresh processes;
-  8. the truth models of issue 14: the task's loop on each, against the rigid truth.
+  8. the truth models of issue 14: the task's loop on each, against the rigid truth;
+  9. plots: writing the figures of the 60 s run against its simulation, in one process (issue 15).
 Needs only the dev install (numpy, sympy, casadi) and gcc.
 """
 from __future__ import annotations
@@ -604,6 +605,60 @@ def bench_truths() -> dict:
     return out
 
 
+# ---------------------------------------------------------------- 9. plots
+
+PLOT_ROUNDS = 5
+PLOT_COLD_SCRIPT = """
+import json, sys, tempfile, time
+from tethered_sim.config import load_config
+from tethered_sim.sim import run_simulation
+r = run_simulation(load_config())
+t0 = time.perf_counter()
+from tethered_sim.results.plots import make_plots
+t1 = time.perf_counter()
+with tempfile.TemporaryDirectory() as d:
+    make_plots(r.log, d)
+t2 = time.perf_counter()
+print(json.dumps({"import_s": t1 - t0, "plot_s": t2 - t1, "sim_s": r.wall_time}))
+"""
+
+
+def cpu_seconds() -> float:
+    """CPU seconds (user + system) of this process and of its waited-for children (the plot workers)."""
+    import resource
+    own, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
+
+
+def bench_plots() -> dict:
+    """Section 9: `make_plots` of the default 60 s run (the four PNGs of `tethered-sim run`) against
+    run_simulation of the same config, in one process, round-robin: wall and CPU seconds (CPU with the
+    plot workers), with the default number of processes and with one; then a fresh process (the
+    matplotlib import is paid once per process, by the first plot)."""
+    from tethered_sim.results import plots
+    cfg = load_config()
+    samples = {k: [] for k in ("sim", "sim_cpu", "plot", "plot_cpu", "plot_serial", "plot_serial_cpu")}
+    log(f"plots: simulation, make_plots (default and 1 process) x {PLOT_ROUNDS} rounds")
+    with tempfile.TemporaryDirectory(prefix="bench-plots-") as folder:
+        for _ in range(PLOT_ROUNDS):
+            for key, fn in (("sim", lambda: sim.run_simulation(cfg)),
+                            ("plot", lambda: plots.make_plots(result.log, folder)),
+                            ("plot_serial", lambda: plots.make_plots(result.log, folder, workers=1))):
+                c0, t0 = cpu_seconds(), time.perf_counter()
+                out = fn()
+                samples[key].append(time.perf_counter() - t0)
+                samples[key + "_cpu"].append(cpu_seconds() - c0)
+                if key == "sim":
+                    result = out
+    s = {k: summary(v) for k, v in samples.items()}
+    ratios = [p / q for p, q in zip(samples["plot"], samples["sim"])]
+    cold = json.loads(subprocess.run([sys.executable, "-c", PLOT_COLD_SCRIPT], capture_output=True, text=True,
+                                     check=True, cwd=ROOT).stdout.splitlines()[-1])
+    return {"rows": len(result.log), "workers": plots.plot_workers(), "s": s,
+            "plot_over_sim": s["plot"]["median"] / s["sim"]["median"], "plot_over_sim_rounds": summary(ratios),
+            "serial_over_sim": s["plot_serial"]["median"] / s["sim"]["median"], "cold": cold}
+
+
 # ---------------------------------------------------------------- 5. targets
 
 def targets(fig: dict) -> dict:
@@ -622,6 +677,7 @@ def targets(fig: dict) -> dict:
         "sampled_3600s_peak_rss_mb": (fig["setup"]["memory"]["3600"]["vmhwm_mb"], "<=", 300.0),
         "campaign_varied_platform_over_fixed": (fig["sweep"]["platform_variation"]["varied_over_fixed"], ">=", 0.9),
         "campaign_1000_runs_s": (fig["sweep"]["campaign"]["s"], "<=", 60.0),
+        "plot_over_simulation": (fig["plots"]["plot_over_sim"], "<=", 1.0),
     }
     return {k: {"measured": m, "op": op, "limit": lim, "pass": bool(m <= lim if op == "<=" else m >= lim)}
             for k, (m, op, lim) in rows.items()}
@@ -749,6 +805,21 @@ def table(fig: dict) -> list:
                                 f"{v['over_rigid']:.2f}x rigid, {v['us_per_step']:.1f} µs per step"))
         rows.append(_timing_row("    prepare (set-up: plan, initial state, gusts)", v["prepare_s"]))
 
+    pl = fig["plots"]
+    ps = pl["s"]
+    rows.append(f"9. plots (issue 15): the four PNGs of the default 60 s run ({pl['rows']:,} log rows) against "
+                f"its simulation, one process, round-robin; seconds (CPU: with the plot workers)")
+    rows.append(_timing_row("run_simulation(default config), wall", ps["sim"], f"CPU {_num(ps['sim_cpu']['median'])}"))
+    rows.append(_timing_row(f"make_plots, {pl['workers']} process(es) (default), wall", ps["plot"],
+                            f"{pl['plot_over_sim']:.2f}x simulation; CPU {_num(ps['plot_cpu']['median'])}"))
+    rows.append(_timing_row("    per round: plot wall / simulation wall [x]", pl["plot_over_sim_rounds"]))
+    rows.append(_timing_row("make_plots, 1 process, wall", ps["plot_serial"],
+                            f"{pl['serial_over_sim']:.2f}x simulation; CPU {_num(ps['plot_serial_cpu']['median'])}"))
+    cold = pl["cold"]
+    rows.append(Row("fresh process: import matplotlib + first make_plots [s]",
+                    f"{cold['import_s']:.3g} + {cold['plot_s']:.3g}", "", "1",
+                    f"simulation {cold['sim_s']:.3g} s in that process"))
+
     rows.append("5. targets")
     names = {
         "make_generate_s": "make generate [s]",
@@ -762,6 +833,7 @@ def table(fig: dict) -> list:
         "sampled_3600s_peak_rss_mb": "3,600 s sampled run, --log-every 100: peak RSS [MB]",
         "campaign_varied_platform_over_fixed": "campaign varying platform.road.speed / fixed platform, runs/s [x]",
         "campaign_1000_runs_s": "1,000-run campaign, 2 workers, sampled mode, measured [s]",
+        "plot_over_simulation": "plotting the 60 s run / simulating it, wall, one process [x]",
     }
     for k, label in names.items():
         t = tg[k]
@@ -823,6 +895,7 @@ def main() -> int:
     fig["sweep"] = bench_sweep()
     fig["setup"] = bench_setup()
     fig["truths"] = bench_truths()
+    fig["plots"] = bench_plots()
     fig["targets"] = targets(fig)
     fig["machine"]["load_average_end"] = load_average()
     fig["bench_wall_s"] = time.perf_counter() - t0

@@ -137,3 +137,107 @@ def test_sweep_figures_label_units_and_keep_the_title_clear(which):
         assert ax.xaxis.label.get_fontsize() >= 8 and min(t.get_fontsize() for t in ax.get_yticklabels()) >= 7
     units = [ax.get_ylabel() if which == "scatter_figure" else ax.get_xlabel() for ax in panels]
     assert any(u.endswith("[m]") for u in units) and any(u.endswith("[rad]") for u in units)
+
+
+# --- the cost of plotting: ticks only in view, figures shared among processes ------------------------
+
+@pytest.mark.parametrize("scale, lim, base, edges", [
+    ("linear", (0.37, 3.31), lambda: plots.MaxNLocator(4), False),
+    ("linear", (0.0, 4.0), lambda: plots.MaxNLocator(4), True),        # ticks exactly on both limits
+    ("linear", (1e-12, 4.0 - 1e-12), lambda: plots.MaxNLocator(4), True),  # a hair (in tolerance) outside
+    ("log", (3e-13, 0.2), lambda: plots.LogLocator(numticks=4), False),
+    ("log", (1e-12, 1.0), lambda: plots.LogLocator(numticks=4), True),    # decades exactly on both limits
+])
+def test_in_view_locator_keeps_exactly_the_ticks_matplotlib_draws(scale, lim, base, edges):
+    from matplotlib.figure import Figure
+
+    def drawn(locator):
+        fig = Figure()
+        ax = fig.subplots()
+        ax.set_yscale(scale)
+        ax.set_ylim(*lim)
+        ax.yaxis.set_major_locator(locator)
+        return ax.yaxis.get_majorticklocs(), [t.get_loc() for t in ax.yaxis._update_ticks()
+                                              if t in ax.yaxis.majorTicks]
+
+    all_locs, drawn_base = drawn(base())
+    kept, drawn_kept = drawn(plots.InView(base()))
+    np.testing.assert_array_equal(kept, drawn_base)      # exactly the ticks matplotlib draws ...
+    np.testing.assert_array_equal(drawn_kept, drawn_base)
+    if edges:                                            # ... the limits included
+        np.testing.assert_allclose([kept[0], kept[-1]], [round(lim[0]), round(lim[1])] if scale == "linear"
+                                   else lim, atol=1e-30)
+    else:
+        assert len(all_locs) > len(kept)                 # the base locator returned ticks out of view
+
+
+def test_share_covers_every_figure_once_and_balances():
+    for workers in (1, 2, 3, 4, 9):
+        groups = plots.share(plots.PLOT_FILES, workers)
+        assert len(groups) == min(workers, len(plots.PLOT_FILES))
+        assert sorted(n for g in groups for n in g) == sorted(plots.PLOT_FILES)
+    a, b = (plots._share_cost(g) for g in plots.share(plots.PLOT_FILES, 2))
+    assert a >= b and b / a > 0.85                       # the heaviest share stays in the calling process
+
+
+def test_worker_processes_write_the_same_files(tmp_path, log):
+    one, two = tmp_path / "one", tmp_path / "two"
+    one.mkdir(), two.mkdir()
+    pid = __import__("os").getpid()
+    seen = []
+    render = plots._render
+
+    def spy(log_, out, names):                             # which process draws which figure
+        seen.append((__import__("os").getpid() == pid, tuple(names)))
+        render(log_, out, names)
+
+    plots.make_plots(log, one, workers=1)
+    import unittest.mock
+    with unittest.mock.patch.object(plots, "_render", spy):
+        plots.make_plots(log, two, workers=2)
+    assert seen == [(True, tuple(plots.share(plots.PLOT_FILES, 2)[0]))]  # the other share ran elsewhere
+    for name in plots.PLOT_FILES:
+        assert (one / name).read_bytes() == (two / name).read_bytes(), name
+
+
+@pytest.mark.parametrize("first, then", [("plot_outputs", "plot_estimates"), ("plot_estimates", "plot_outputs"),
+                                         ("plot_outputs", "plot_inputs"), ("plot_inputs", "plot_estimates")])
+def test_a_reused_figure_gives_the_same_png_as_a_new_one(tmp_path, log, first, then):
+    old = getattr(plots, first)(log)
+    plots.save(old, tmp_path / "first.png")
+    plots.save(getattr(plots, then)(log, reuse=old), tmp_path / "reused.png")
+    plots.save(getattr(plots, then)(log), tmp_path / "new.png")
+    assert (tmp_path / "reused.png").read_bytes() == (tmp_path / "new.png").read_bytes()
+
+
+def test_an_error_in_a_worker_is_raised_in_the_caller(tmp_path, log, monkeypatch):
+    import gc
+    import os
+
+    worker_share = plots.share(plots.PLOT_FILES, 2)[1]
+    name = plots._DRAW[worker_share[-1]]
+
+    def broken(log_, reuse=None):
+        raise ValueError(f"cannot draw in process {os.getpid()}")
+
+    monkeypatch.setattr(plots, name, broken)
+    with pytest.raises(ValueError, match="cannot draw in process") as caught:
+        plots.make_plots(log, tmp_path, workers=2)
+    assert str(os.getpid()) not in str(caught.value)                  # it came from the worker
+    assert any("plot worker" in n for n in getattr(caught.value, "__notes__", []))
+    assert gc.isenabled()
+    with pytest.raises(ChildProcessError):                            # the worker was waited for
+        os.waitpid(-1, os.WNOHANG)
+
+
+def test_no_worker_processes_beside_other_threads():
+    import threading
+
+    stop = threading.Event()
+    thread = threading.Thread(target=stop.wait)
+    thread.start()
+    try:
+        assert plots.plot_workers() == 1
+    finally:
+        stop.set()
+        thread.join()

@@ -1,10 +1,19 @@
 """PNG plots of a run log (paper Fig. 3 style), drawn off-screen with the Agg canvas.
 
 Figures are built with the object API (no pyplot), so nothing depends on a display or on global
-figure state (font sizes and styles are scoped with ``rc_context``).  Each figure is laid out once with fixed margins (no constrained layout, whose solver
-redraws the figure several times) and rendered once; long logs are decimated to at most
-:data:`MAX_POINTS` points per line by a min/max envelope, which keeps every peak (a line wider
-than the figure's pixels shows nothing more).  Legends have fixed places ("best" searches the data).
+figure state (font sizes and styles are scoped with ``rc_context``).  Each figure is laid out once
+with fixed margins (no constrained layout, whose solver redraws the figure several times) and
+rendered once; long logs are decimated to at most :data:`MAX_POINTS` points per line by a min/max
+envelope, which keeps every peak (a line wider than the figure's pixels shows nothing more).  Legends
+have fixed places ("best" searches the data).
+
+What plotting costs is matplotlib's per-artist work (creating Axes and Ticks, laying out and drawing
+text, legends), not the data.  So :func:`make_plots` draws the 2D figures one after the other on one
+reused Figure (its panels and their Tick objects are kept, only data, labels and legends are
+redrawn), locators return only the ticks in view (matplotlib creates a Tick for every value a
+locator returns), text is drawn without the FreeType auto-hinter, and on a machine with an idle
+second CPU the figures are shared between this process and one forked worker.  The PNG files are
+byte for byte the same whichever path drew them.
 
 * ``outputs.png``: each output with its desired value, and beside it |y - y_d| on a log scale;
 * ``estimates.png``: l, phi, delta, f_L with their estimates, and beside each |x_hat - x| on a log scale,
@@ -20,19 +29,26 @@ from __future__ import annotations
 
 import functools
 import gc
+import itertools
+import os
+import pickle
+import signal
+import sys
+import threading
+import traceback
 from pathlib import Path
 
 import numpy as np
 from matplotlib import rc_context
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
-from matplotlib.ticker import FixedLocator, FuncFormatter, LogLocator, MaxNLocator, NullLocator
+from matplotlib.ticker import FixedLocator, FuncFormatter, Locator, LogLocator, MaxNLocator, NullLocator
 from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (registers the "3d" projection)
 
 from ..physics.rotations import quat_to_R
 from ..sim.log import col, error
 
-__all__ = ["MAX_POINTS", "PLOT_FILES", "make_plots", "platform_frame_position", "plot_estimates", "plot_inputs",
+__all__ = ["MAX_POINTS", "PLOT_FILES", "RENDER_COST", "InView", "make_plots", "plot_workers", "share", "platform_frame_position", "plot_estimates", "plot_inputs",
            "plot_outputs", "plot_trajectory3d"]
 
 PLOT_FILES = ("outputs.png", "estimates.png", "trajectory3d.png", "inputs.png")
@@ -91,6 +107,36 @@ def _decade(value: float, _pos=None) -> str:
     return f"1e{round(np.log10(value)):d}" if value > 0 else ""
 
 
+class InView(Locator):
+    """The ticks of ``base`` that lie in the axis' view interval.
+
+    Matplotlib creates a Tick (five artists: the costliest object of a panel) for every value a locator
+    returns, and draws only those in view; MaxNLocator and LogLocator return one or two beyond each end.
+    The test of "in view" is matplotlib's own (in the scale's coordinates, with a 1e-10 tolerance)."""
+
+    def __init__(self, base: Locator):
+        self.base = base
+
+    def set_axis(self, axis):
+        super().set_axis(axis)
+        self.base.set_axis(axis)
+
+    def tick_values(self, vmin, vmax):
+        return self.base.tick_values(vmin, vmax)
+
+    def __call__(self):
+        locs = np.asarray(self.base(), dtype=float)
+        if self.axis is None or not locs.size:
+            return locs
+        lo, hi = sorted(self.axis.get_view_interval())
+        tr = self.axis.get_transform()
+        with np.errstate(all="ignore"):
+            a, b = tr.transform(np.array([lo, hi]))
+            x = tr.transform(locs)
+        tol = 1e-10 * abs(b - a)
+        return locs[(x >= min(a, b) - tol) & (x <= max(a, b) + tol)]
+
+
 def _abs_error_line(ax, t, err, label: str, color: str = "C3"):
     """|err| on a log axis; exact zeros are gaps, the lower limit at most 12 decades below the peak."""
     a = np.abs(err)
@@ -99,7 +145,7 @@ def _abs_error_line(ax, t, err, label: str, color: str = "C3"):
     _line(ax, t, a, color=color, lw=0.9, label=label)
     ax.set_yscale("log")
     # decades only, as plain text: minor ticks and mathtext labels cost most of a log panel's drawing
-    ax.yaxis.set_major_locator(LogLocator(numticks=4))
+    ax.yaxis.set_major_locator(InView(LogLocator(numticks=4)))
     ax.yaxis.set_minor_locator(NullLocator())
     ax.yaxis.set_major_formatter(FuncFormatter(_decade))
     if pos.size:
@@ -112,7 +158,7 @@ def _abs_error_line(ax, t, err, label: str, color: str = "C3"):
 _RC = {"font.size": _FONT, "axes.labelsize": _FONT, "axes.titlesize": _FONT + 1, "xtick.labelsize": _FONT - 1,
        "ytick.labelsize": _FONT - 1, "legend.fontsize": _FONT - 2, "legend.handlelength": 1.6,
        "legend.borderpad": 0.3, "legend.labelspacing": 0.25,
-       "grid.alpha": 0.3, "axes.grid": True, "lines.linewidth": 1.0}
+       "grid.alpha": 0.3, "axes.grid": True, "lines.linewidth": 1.0, "text.hinting": "no_hinting"}
 
 
 def _styled(draw):
@@ -126,22 +172,52 @@ def _styled(draw):
     return wrapper
 
 
-def _figure(width: float, height: float):
+def _figure(width: float, height: float, reuse: Figure | None = None):
+    """A new figure, or `reuse` (a figure of the 2D run plots, already saved) resized."""
+    if reuse is not None:
+        reuse.set_size_inches(width, height)
+        return reuse
     fig = Figure(figsize=(width, height), dpi=_DPI)
     FigureCanvasAgg(fig)
     return fig
 
 
+def _wipe(ax) -> None:
+    """Empty a panel of a figure being reused: its data, legend, labels and scale go, the Axes and its
+    Tick objects (the costliest parts of a panel to create) stay."""
+    for artist in (*ax.lines, *ax.collections, *ax.texts, *ax.patches):
+        artist.remove()
+    if ax.get_legend() is not None:
+        ax.get_legend().remove()
+    ax.set_yscale("linear")
+    ax.set_title("")
+    ax.set_xlabel("")
+    ax.set_ylabel("")
+    ax.relim()
+    ax.set_ylim(0.0, 1.0, auto=True)            # a new panel's limits: a panel left without data keeps them
+    ax.set_visible(True)
+
+
 def _grid(fig, rows: int, cols: int, t: np.ndarray, top: float = 0.93):
     """Panels over the time span of t: time ticks on the bottom row only; the other rows get their
     vertical grid lines as one line collection (ticks are the costliest artists of a panel)."""
-    axes = fig.subplots(rows, cols, squeeze=False)
-    fig.subplots_adjust(left=0.075, right=0.985, bottom=0.06, top=top, wspace=0.28, hspace=0.12)
+    gs = fig.add_gridspec(rows, cols, left=0.075, right=0.985, bottom=0.06, top=top, wspace=0.28, hspace=0.12)
+    old = list(fig.axes)                        # a reused figure: its panels in creation (row-major) order
+    axes = np.empty((rows, cols), dtype=object)
+    for k in range(rows * cols):
+        if k < len(old):
+            _wipe(old[k])
+            old[k].set_subplotspec(gs[divmod(k, cols)])
+            axes[divmod(k, cols)] = old[k]
+        else:
+            axes[divmod(k, cols)] = fig.add_subplot(gs[divmod(k, cols)])
+    for ax in old[rows * cols:]:
+        ax.set_visible(False)
     t0, t1 = (float(t[0]), float(t[-1])) if len(t) and t[-1] > t[0] else (0.0, 1.0)
     ticks = [v for v in MaxNLocator(6).tick_values(t0, t1) if t0 <= v <= t1]
     for r, ax in enumerate(axes.ravel()):
         ax.set_xlim(t0, t1)
-        ax.yaxis.set_major_locator(MaxNLocator(4))
+        ax.yaxis.set_major_locator(InView(MaxNLocator(4)))
         if r < (rows - 1) * cols:
             ax.xaxis.set_major_locator(NullLocator())
             ax.vlines(ticks, 0, 1, transform=ax.get_xaxis_transform(), colors="0.5", alpha=0.3, lw=0.8)
@@ -166,8 +242,8 @@ def _value_and_error_rows(axes, log, rows, ref_suffix: str, value_labels, error_
         ax_e.legend(loc="upper right", ncol=1 + len(also))
 
 
-def _value_error_figure(log, rows, size, ref_suffix, value_labels, error_ylabel, err_of, titles, suptitle):
-    fig = _figure(*size)
+def _value_error_figure(log, rows, size, ref_suffix, value_labels, error_ylabel, err_of, titles, suptitle, reuse):
+    fig = _figure(*size, reuse=reuse)
     axes = _grid(fig, len(rows), 2, log[:, col("t")])
     _value_and_error_rows(axes, log, rows, ref_suffix, value_labels, error_ylabel, err_of)
     _column_titles(axes, titles)
@@ -176,23 +252,27 @@ def _value_error_figure(log, rows, size, ref_suffix, value_labels, error_ylabel,
 
 
 @_styled
-def plot_outputs(log: np.ndarray) -> Figure:
-    """(1) The five outputs against their desired values, |y_d - y| beside each (Fig. 3a)."""
+def plot_outputs(log: np.ndarray, reuse: Figure | None = None) -> Figure:
+    """(1) The five outputs against their desired values, |y_d - y| beside each (Fig. 3a).
+
+    ``reuse``: a figure returned by plot_outputs, plot_estimates or plot_inputs and already saved, drawn
+    over (its panels and their ticks are kept: cheaper than a new figure); the result is the same."""
     return _value_error_figure(log, [("l",), ("phi",), ("delta",), ("f_L",), ("psi",)], (11.0, 9.0), "_d",
                                ("actual", "desired"), "|desired − actual|", lambda n: error(log, f"{n}_d", n),
                                ("outputs and desired values", "tracking error (log scale)"),
-                               "Outputs vs desired trajectories")
+                               "Outputs vs desired trajectories", reuse)
 
 
 @_styled
-def plot_estimates(log: np.ndarray) -> Figure:
+def plot_estimates(log: np.ndarray, reuse: Figure | None = None) -> Figure:
     """(2) Observer estimates against the truth (Fig. 3b): l, phi, delta and f_L (its estimate is w_8)
-    with their estimates, and beside each the log |x_hat - x| of it and of its rate (of psi beside f_L)."""
+    with their estimates, and beside each the log |x_hat - x| of it and of its rate (of psi beside f_L).
+    ``reuse``: as for plot_outputs."""
     return _value_error_figure(log, [("l", "l_dot"), ("phi", "phi_dot"), ("delta", "delta_dot"), ("f_L", "psi")],
                                (11.0, 7.6), "_hat", ("true", "estimate"), "|estimate − true|",
                                lambda n: error(log, f"{n}_hat", n),
                                ("truth and estimate", "estimation error (log scale), with the rates and ψ"),
-                               "State estimates vs truth (f_L estimate: w_8)")
+                               "State estimates vs truth (f_L estimate: w_8)", reuse)
 
 
 def _column_titles(axes, titles) -> None:
@@ -247,7 +327,7 @@ def plot_trajectory3d(log: np.ndarray) -> Figure:
         ax.scatter(*base[k].T, s=14, marker="s", color="C1", label="winch at the marked times")
         _equal_3d(ax, vehicle, base)
         for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
-            axis.set_major_locator(MaxNLocator(5))
+            axis.set_major_locator(InView(MaxNLocator(5)))
         ax.set_title(title, y=1.0, pad=4)
         for setter, axis in ((ax.set_xlabel, "x"), (ax.set_ylabel, "y"), (ax.set_zlabel, "z")):
             setter(f"{axis} [m]")
@@ -289,11 +369,12 @@ def _mark_clipped(ax, t, series, lo, hi, unit: str) -> None:
 
 
 @_styled
-def plot_inputs(log: np.ndarray) -> Figure:
+def plot_inputs(log: np.ndarray, reuse: Figure | None = None) -> Figure:
     """(4) Inputs f_R, tau_R, tau_W_bar and the link tension f_L against the f_L = 0 (slack) line; each
-    panel's y-range holds the 0.5-99.5 percentiles, an excursion beyond it (the t = 0 spike) is marked."""
+    panel's y-range holds the 0.5-99.5 percentiles, an excursion beyond it (the t = 0 spike) is marked.
+    ``reuse``: as for plot_outputs."""
     t = log[:, col("t")]
-    fig = _figure(9.0, 8.4)
+    fig = _figure(9.0, 8.4, reuse=reuse)
     axes = _grid(fig, 4, 1, t)[:, 0]
     panels = [
         (axes[0], [("f_R", "f_R thrust", "C0", "-")], "N"),
@@ -319,8 +400,120 @@ def plot_inputs(log: np.ndarray) -> Figure:
     return fig
 
 
-def make_plots(log: np.ndarray, out_dir) -> list[Path]:
+#: CPU seconds of each figure of the default 60 s run (build and render, measured on a new figure) and
+#: the fraction a 2D figure costs when drawn over the previous one (reuse): the weights by which
+#: make_plots shares the figures among its processes
+RENDER_COST = {"outputs.png": 0.27, "estimates.png": 0.25, "trajectory3d.png": 0.18, "inputs.png": 0.14}
+REUSE_FACTOR = 0.8
+_DRAW = {"outputs.png": "plot_outputs", "estimates.png": "plot_estimates", "trajectory3d.png": "plot_trajectory3d",
+         "inputs.png": "plot_inputs"}
+
+
+def plot_workers() -> int:
+    """Processes make_plots draws in by default: 2 where a second CPU is likely idle and forking is cheap
+    and safe (Linux, this process runs one Python thread, two or more CPUs are available to it and the
+    1-minute load average is below their number less one half), else 1.  On a busy machine a second
+    process only adds the cost of forking (the files are the same either way)."""
+    if not (sys.platform.startswith("linux") and hasattr(os, "fork")) or threading.active_count() != 1:
+        return 1
+    try:
+        cpus = len(os.sched_getaffinity(0))
+        load = os.getloadavg()[0]
+    except (AttributeError, OSError):
+        return 1
+    return 2 if cpus >= 2 and load < cpus - 0.5 else 1
+
+
+def _share_cost(group) -> float:
+    """RENDER_COST of a group drawn in order, every 2D figure after the first one over the previous."""
+    flat = [RENDER_COST.get(n, 0.0) for n in group if n != "trajectory3d.png"]
+    return sum(RENDER_COST.get(n, 0.0) for n in group) - (1.0 - REUSE_FACTOR) * sum(flat[1:])
+
+
+def share(names, workers: int) -> list[list[str]]:
+    """The figures split into min(workers, len(names)) groups so that the costliest group (by
+    _share_cost) is as cheap as possible, heaviest group first; within a group, PLOT_FILES order."""
+    names = list(names)
+    k = max(1, min(int(workers), len(names)))
+    best = None
+    for owner in itertools.product(range(k), repeat=len(names)):     # 4 figures: at most 256 ways
+        if len(set(owner)) < k:
+            continue
+        groups = [[n for n, o in zip(names, owner) if o == g] for g in range(k)]
+        costs = [_share_cost(g) for g in groups]
+        key = (max(costs), -min(costs))
+        if best is None or key < best[0]:
+            best = (key, sorted(zip(costs, groups), key=lambda cg: -cg[0]))
+    return [g for _, g in best[1]]
+
+
+def _render(log: np.ndarray, out: Path, names) -> None:
+    """Draw and save the figures `names`; the 2D ones one after the other on one reused figure."""
+    flat = None
+    for name in names:
+        draw = globals()[_DRAW[name]]
+        if name == "trajectory3d.png":
+            save(draw(log), out / name)
+        else:
+            flat = draw(log, reuse=flat)
+            save(flat, out / name)
+
+
+class _Worker:
+    """One forked process running fn(); join() waits for it and raises its exception, if any (pickled
+    through a pipe, with the worker's traceback as a note)."""
+
+    def __init__(self, fn):
+        read, write = os.pipe()
+        pid = os.fork()
+        if pid == 0:                                            # the worker: never returns
+            status = 1
+            try:
+                os.close(read)
+                try:
+                    fn()
+                    payload, status = b"", 0
+                except BaseException as exc:                  # noqa: BLE001  (sent to the parent)
+                    payload = _pickled(exc)
+                with os.fdopen(write, "wb") as pipe:
+                    pipe.write(payload)
+            finally:
+                os._exit(status)                               # no atexit handlers, no inherited buffers flushed
+        os.close(write)
+        self.pid, self.fd = pid, read
+
+    def join(self) -> None:
+        with os.fdopen(self.fd, "rb") as pipe:
+            payload = pipe.read()
+        _, status = os.waitpid(self.pid, 0)
+        if payload:
+            raise pickle.loads(payload)
+        if status:
+            raise RuntimeError(f"plot worker {self.pid} ended with wait status {status}")
+
+    def kill(self) -> None:
+        try:
+            os.kill(self.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+
+
+def _pickled(exc: BaseException) -> bytes:
+    note = "in a plot worker process:\n" + "".join(traceback.format_exception(exc))
+    try:
+        exc.add_note(note)
+        return pickle.dumps(exc)
+    except Exception:                                          # noqa: BLE001  (an exception that does not pickle)
+        return pickle.dumps(RuntimeError(f"{type(exc).__name__}: {exc} ({note})"))
+
+
+def make_plots(log: np.ndarray, out_dir, workers: int | None = None) -> list[Path]:
     """Write the four PNGs (PLOT_FILES) of `log` into out_dir; return their paths.
+
+    The figures are shared among `workers` processes (default :func:`plot_workers`: 2 on Linux with
+    two CPUs): this process draws the heaviest share, forked workers the others, each figure built and
+    rendered once; the files are the same whatever the number of processes.  An error in a worker is
+    raised here, after every worker has ended.
 
     Python's cyclic garbage collector is paused while the figures are built and drawn (matplotlib
     allocates tens of thousands of small objects, and each collection walks them all: about 10 % of
@@ -328,19 +521,32 @@ def make_plots(log: np.ndarray, out_dir) -> list[Path]:
     """
     log = np.asarray(log, dtype=float)
     out = Path(out_dir)
-    paths = []
+    groups = share(PLOT_FILES, plot_workers() if workers is None else int(workers))
     was_enabled = gc.isenabled()
-    gc.disable()
+    gc.disable()                                                # before forking: the workers inherit it
+    workers_ = []
     try:
-        for name, draw in zip(PLOT_FILES, (plot_outputs, plot_estimates, plot_trajectory3d, plot_inputs)):
-            fig = draw(log)
-            path = out / name
-            save(fig, path)
-            paths.append(path)
+        for group in groups[1:]:
+            workers_.append(_Worker(functools.partial(_render, log, out, group)))
+        _render(log, out, groups[0])
+    except BaseException:
+        for w in workers_:
+            w.kill()
+        raise
     finally:
-        if was_enabled:
-            gc.enable()
-    return paths
+        try:
+            errors = []
+            for w in workers_:
+                try:
+                    w.join()
+                except BaseException as exc:                  # noqa: BLE001  (raised below)
+                    errors.append(exc)
+        finally:
+            if was_enabled:
+                gc.enable()
+    if errors:
+        raise errors[0]
+    return [out / name for name in PLOT_FILES]
 
 
 def save(fig: Figure, path) -> None:
