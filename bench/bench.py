@@ -633,17 +633,23 @@ def cpu_seconds() -> float:
 def bench_plots() -> dict:
     """Section 9: `make_plots` of the default 60 s run (the four PNGs of `tethered-sim run`) against
     run_simulation of the same config, in one process, round-robin: wall and CPU seconds (CPU with the
-    plot workers), with the default number of processes and with one; then a fresh process (the
-    matplotlib import is paid once per process, by the first plot)."""
+    plot workers), with the default number of processes (plots.plot_workers(): 2 only when a second CPU
+    looks idle), with one and with two; then a fresh process (the matplotlib import is paid once per
+    process, by the first plot)."""
     from tethered_sim.results import plots
     cfg = load_config()
-    samples = {k: [] for k in ("sim", "sim_cpu", "plot", "plot_cpu", "plot_serial", "plot_serial_cpu")}
-    log(f"plots: simulation, make_plots (default and 1 process) x {PLOT_ROUNDS} rounds")
+    keys = ("sim", "plot", "plot_serial", "plot_parallel")
+    samples = {k + c: [] for k in keys for c in ("", "_cpu")}
+    used = []
+    log(f"plots: simulation, make_plots (default, 1 and 2 processes) x {PLOT_ROUNDS} rounds")
     with tempfile.TemporaryDirectory(prefix="bench-plots-") as folder:
         for _ in range(PLOT_ROUNDS):
             for key, fn in (("sim", lambda: sim.run_simulation(cfg)),
                             ("plot", lambda: plots.make_plots(result.log, folder)),
-                            ("plot_serial", lambda: plots.make_plots(result.log, folder, workers=1))):
+                            ("plot_serial", lambda: plots.make_plots(result.log, folder, workers=1)),
+                            ("plot_parallel", lambda: plots.make_plots(result.log, folder, workers=2))):
+                if key == "plot":
+                    used.append(plots.plot_workers())
                 c0, t0 = cpu_seconds(), time.perf_counter()
                 out = fn()
                 samples[key].append(time.perf_counter() - t0)
@@ -654,9 +660,10 @@ def bench_plots() -> dict:
     ratios = [p / q for p, q in zip(samples["plot"], samples["sim"])]
     cold = json.loads(subprocess.run([sys.executable, "-c", PLOT_COLD_SCRIPT], capture_output=True, text=True,
                                      check=True, cwd=ROOT).stdout.splitlines()[-1])
-    return {"rows": len(result.log), "workers": plots.plot_workers(), "s": s,
+    return {"rows": len(result.log), "default_workers": used, "s": s,
             "plot_over_sim": s["plot"]["median"] / s["sim"]["median"], "plot_over_sim_rounds": summary(ratios),
-            "serial_over_sim": s["plot_serial"]["median"] / s["sim"]["median"], "cold": cold}
+            "serial_over_sim": s["plot_serial"]["median"] / s["sim"]["median"],
+            "parallel_over_sim": s["plot_parallel"]["median"] / s["sim"]["median"], "cold": cold}
 
 
 # ---------------------------------------------------------------- 5. targets
@@ -700,6 +707,30 @@ def _num(x: float) -> str:
 
 def _timing_row(label: str, s: dict, note: str = "") -> Row:
     return Row(label, _num(s["median"]), f"{_num(s['min'])} – {_num(s['max'])}", str(s["n"]), note)
+
+
+def plot_rows(pl: dict) -> list:
+    """Section 9's rows."""
+    rows: list = []
+    ps = pl["s"]
+    rows.append(f"9. plots (issue 15): the four PNGs of the default 60 s run ({pl['rows']:,} log rows) against "
+                f"its simulation, one process, round-robin; seconds (CPU: with the plot workers)")
+    rows.append(_timing_row("run_simulation(default config), wall", ps["sim"], f"CPU {_num(ps['sim_cpu']['median'])}"))
+    two = sum(w > 1 for w in pl["default_workers"])
+    rows.append(_timing_row(f"make_plots, default (2 processes in {two} of {len(pl['default_workers'])} rounds), wall",
+                            ps["plot"],
+                            f"{pl['plot_over_sim']:.2f}x simulation; CPU {_num(ps['plot_cpu']['median'])}"))
+    rows.append(_timing_row("    per round: plot wall / simulation wall [x]", pl["plot_over_sim_rounds"]))
+    rows.append(_timing_row("make_plots, 1 process, wall", ps["plot_serial"],
+                            f"{pl['serial_over_sim']:.2f}x simulation; CPU {_num(ps['plot_serial_cpu']['median'])}"))
+    par_cpu = _num(ps["plot_parallel_cpu"]["median"])
+    rows.append(_timing_row("make_plots, 2 processes (forced), wall", ps["plot_parallel"],
+                            f"{pl['parallel_over_sim']:.2f}x simulation; CPU {par_cpu}"))
+    cold = pl["cold"]
+    rows.append(Row("fresh process: import matplotlib + first make_plots [s]",
+                    f"{cold['import_s']:.3g} + {cold['plot_s']:.3g}", "", "1",
+                    f"simulation {cold['sim_s']:.3g} s in that process"))
+    return rows
 
 
 def table(fig: dict) -> list:
@@ -805,20 +836,7 @@ def table(fig: dict) -> list:
                                 f"{v['over_rigid']:.2f}x rigid, {v['us_per_step']:.1f} µs per step"))
         rows.append(_timing_row("    prepare (set-up: plan, initial state, gusts)", v["prepare_s"]))
 
-    pl = fig["plots"]
-    ps = pl["s"]
-    rows.append(f"9. plots (issue 15): the four PNGs of the default 60 s run ({pl['rows']:,} log rows) against "
-                f"its simulation, one process, round-robin; seconds (CPU: with the plot workers)")
-    rows.append(_timing_row("run_simulation(default config), wall", ps["sim"], f"CPU {_num(ps['sim_cpu']['median'])}"))
-    rows.append(_timing_row(f"make_plots, {pl['workers']} process(es) (default), wall", ps["plot"],
-                            f"{pl['plot_over_sim']:.2f}x simulation; CPU {_num(ps['plot_cpu']['median'])}"))
-    rows.append(_timing_row("    per round: plot wall / simulation wall [x]", pl["plot_over_sim_rounds"]))
-    rows.append(_timing_row("make_plots, 1 process, wall", ps["plot_serial"],
-                            f"{pl['serial_over_sim']:.2f}x simulation; CPU {_num(ps['plot_serial_cpu']['median'])}"))
-    cold = pl["cold"]
-    rows.append(Row("fresh process: import matplotlib + first make_plots [s]",
-                    f"{cold['import_s']:.3g} + {cold['plot_s']:.3g}", "", "1",
-                    f"simulation {cold['sim_s']:.3g} s in that process"))
+    rows += plot_rows(fig["plots"])
 
     rows.append("5. targets")
     names = {

@@ -48,8 +48,9 @@ from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (registers the "3d" proje
 from ..physics.rotations import quat_to_R
 from ..sim.log import col, error
 
-__all__ = ["MAX_POINTS", "PLOT_FILES", "RENDER_COST", "InView", "make_plots", "plot_workers", "share", "platform_frame_position", "plot_estimates", "plot_inputs",
-           "plot_outputs", "plot_trajectory3d"]
+__all__ = ["InView", "make_plots", "MAX_POINTS", "platform_frame_position", "plot_estimates", "PLOT_FILES",
+           "plot_inputs", "plot_outputs", "plot_trajectory3d", "plot_workers", "RENDER_COST", "REUSE_FACTOR",
+           "share"]
 
 PLOT_FILES = ("outputs.png", "estimates.png", "trajectory3d.png", "inputs.png")
 MAX_POINTS = 800           # points per drawn line (min/max envelope of the log: 400 bins, about one per pixel column)
