@@ -39,6 +39,7 @@ def fraction_bar(desc: str):
         return None, lambda: None
     from tqdm import tqdm
 
+    tqdm.monitor_interval = 0                 # no monitor thread (the plots may fork a worker afterwards)
     bar = tqdm(total=1.0, desc=desc, file=sys.stderr,
                bar_format="{desc}: {percentage:3.0f}%|{bar}| [{elapsed}<{remaining}]")
 
