@@ -221,13 +221,23 @@ def test_an_error_in_a_worker_is_raised_in_the_caller(tmp_path, log, monkeypatch
         raise ValueError(f"cannot draw in process {os.getpid()}")
 
     monkeypatch.setattr(plots, name, broken)
+    forked, fork = [], os.fork
+
+    def recording_fork():
+        pid = fork()
+        if pid:
+            forked.append(pid)
+        return pid
+
+    monkeypatch.setattr(os, "fork", recording_fork)
     with pytest.raises(ValueError, match="cannot draw in process") as caught:
         plots.make_plots(log, tmp_path, workers=2)
     assert str(os.getpid()) not in str(caught.value)                  # it came from the worker
     assert any("plot worker" in n for n in getattr(caught.value, "__notes__", []))
     assert gc.isenabled()
-    with pytest.raises(ChildProcessError):                            # the worker was waited for
-        os.waitpid(-1, os.WNOHANG)
+    assert len(forked) == 1
+    with pytest.raises(ChildProcessError):                            # the worker was waited for (reaped)
+        os.waitpid(forked[0], os.WNOHANG)
 
 
 def test_no_worker_processes_beside_other_threads():
