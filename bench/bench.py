@@ -605,6 +605,70 @@ def bench_truths() -> dict:
     return out
 
 
+# ---------------------------------------------------------------- 10. your own controller
+
+CONTROLLER_ROUNDS = 3
+CONTROLLER_SETS = ["sim.duration=20", "sim.mode='sampled'", "controller.baseline_gains='high'"]
+
+
+def bench_controller() -> dict:
+    """Section 10: the 20 s task in sampled mode (1 kHz steps, controller updates at sim.control_rate) with
+    the baseline law fused into the generated step, against the same law as a Python controller
+    (controller.kind = "python", calling the generated `baseline` function through a FastCall, as
+    tests/test_own_controller.py does: the same log) and the example PD law of examples/controllers as a
+    Python controller; interleaved rounds; the loop's overhead per step = (Python - fused) / steps minus
+    the controller's own time (timed inside the run)."""
+    from tethered_sim.physics.baseline import HIGH_GAINS
+    from tethered_sim.sim.external import load_controller, loop_external
+
+    law, gains = _lib.FastCall("baseline"), HIGH_GAINS.vector()
+    spent = {"s": 0.0, "calls": 0}
+
+    def generated_baseline(inp):
+        t0 = time.perf_counter()
+        for buf, value in zip(law.inp, (inp.x_bar, inp.platform, inp.yd, gains, inp.params, inp.f_L_hat)):
+            buf[:] = value
+        law.eval()
+        u = law.out[0].copy()
+        spent["s"] += time.perf_counter() - t0
+        spent["calls"] += 1
+        return u
+
+    fused = sim.prepare(load_config(case="f", sets=CONTROLLER_SETS))
+    python_cfg = load_config(case="d", sets=CONTROLLER_SETS + ["controller.kind='python'"])
+    python = sim.prepare(python_cfg)
+    pd_law = load_controller(str(ROOT / "examples" / "controllers" / "pd_law.py") + ":make", python_cfg)
+    if not np.array_equal(sim.loop(fused).logs, loop_external(python, generated_baseline).logs):
+        raise RuntimeError("the Python controller calling the generated baseline differs from the fused run")
+    timers = {"fused": wall_timer(lambda: sim.loop(fused)),
+              "python": wall_timer(lambda: loop_external(python, generated_baseline)),
+              "pd_law": wall_timer(lambda: loop_external(python, pd_law))}
+    log(f"own controller: fused vs Python x {CONTROLLER_ROUNDS} rounds")
+    spent["s"], spent["calls"] = 0.0, 0
+    t = interleaved(timers, CONTROLLER_ROUNDS)
+    med = {k: statistics.median(v) for k, v in t.items()}
+    n = fused.n_steps
+    law_us = spent["s"] / max(spent["calls"], 1) * 1e6
+    calls_per_run = spent["calls"] / CONTROLLER_ROUNDS
+    return {"steps": n, "updates": calls_per_run, "loop_s": {k: summary(v) for k, v in t.items()},
+            "python_over_fused": med["python"] / med["fused"], "pd_law_over_fused": med["pd_law"] / med["fused"],
+            "law_us_per_call": law_us,
+            "overhead_us_per_step": ((med["python"] - med["fused"]) - law_us * 1e-6 * calls_per_run) / n * 1e6}
+
+
+def controller_rows(c: dict) -> list:
+    rows = [f"10. your own controller (issue 15): the 20 s task, sampled mode, {c['steps']:,} steps, "
+            f"{c['updates']:,.0f} controller updates; seconds"]
+    rows.append(_timing_row("baseline law fused into the generated step", c["loop_s"]["fused"]))
+    rows.append(_timing_row("the same law as a Python controller (FastCall of `baseline`; same log)",
+                            c["loop_s"]["python"],
+                            f"{c['python_over_fused']:.2f}x fused; loop overhead {c['overhead_us_per_step']:.1f} "
+                            f"µs per step, the law {c['law_us_per_call']:.1f} µs per call"))
+    rows.append(_timing_row("examples/controllers/pd_law.py as a Python controller", c["loop_s"]["pd_law"],
+                            f"{c['pd_law_over_fused']:.2f}x fused"))
+    return rows
+
+
 # ---------------------------------------------------------------- 9. plots
 
 PLOT_ROUNDS = 5
@@ -837,6 +901,7 @@ def table(fig: dict) -> list:
         rows.append(_timing_row("    prepare (set-up: plan, initial state, gusts)", v["prepare_s"]))
 
     rows += plot_rows(fig["plots"])
+    rows += controller_rows(fig["controller"])
 
     rows.append("5. targets")
     names = {
@@ -914,6 +979,7 @@ def main() -> int:
     fig["setup"] = bench_setup()
     fig["truths"] = bench_truths()
     fig["plots"] = bench_plots()
+    fig["controller"] = bench_controller()
     fig["targets"] = targets(fig)
     fig["machine"]["load_average_end"] = load_average()
     fig["bench_wall_s"] = time.perf_counter() - t0
