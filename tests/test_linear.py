@@ -83,3 +83,29 @@ def test_the_bumpy_road_forces_the_chains():
     assert p["position_max"] > 0.05                    # the premise is violated (the report compares it with the run)
     assert p["yaw_max"] == 0.0                         # yaw does not depend on the platform's accelerations
     assert linear.predict(load_config(case="a"), 10.0)["position_max"] == 0.0   # all derivatives known: no forcing
+
+
+def test_tension_error_with_an_integral_settles_at_the_model_offset():
+    """f_L's chain with its integral (s' = xi + D0, the law integrates its model's error): a constant D0 is not
+    removed: at rest s' = 0 gives xi = -D0 (and then s = 0), whereas a constant D4 in a q chain is."""
+    gi = Gains(integral=True).vector()
+    xi = linear.error_chains(_forcing(2 * 8000 + 1, f0=0.2), gi)
+    assert xi[3, -1] == pytest.approx(-0.2, rel=1e-6)
+
+
+def test_error_chains_converge_at_rk4_order():
+    """A smooth forcing (sin) integrated at h, h/2 and h/4: the successive differences shrink 16 times (RK4, 4th
+    order, with the forcing at its stage times t, t + h/2, t + h; a stage at the wrong time is 2nd order)."""
+    g = Gains().vector()
+    w, T = 1.3, 20.0
+
+    def run(h):
+        n = int(round(T / h))
+        t = np.arange(2 * n + 1) * h / 2
+        D = _forcing(2 * n + 1)
+        D["q4"][0] = np.sin(w * t)
+        return linear.error_chains(D, g, h)[0]
+
+    a, b, c = run(0.04), run(0.02), run(0.01)
+    e1, e2 = np.abs(a - b[::2]).max(), np.abs(b - c[::2]).max()
+    assert 12 < e1 / e2 < 20, (e1, e2)

@@ -157,3 +157,19 @@ def test_a_sympy_law_is_translated_like_a_casadi_one(tmp_path):
     args = [rng.normal(size=fa.nnz_in(i)) for i in range(fa.n_in())]
     np.testing.assert_allclose(np.asarray(fa(*args)), np.asarray(fb(*args)), rtol=1e-15)
     assert isinstance(fb, ca.Function)
+
+
+def test_the_controller_time_is_the_runs_across_input_blocks():
+    """Over more than one block of inputs (2000 steps), the controller is called every 1/sim.control_rate s at
+    t = n / control_rate, its n-th call counted from the start of the run."""
+    seen = []
+
+    def controller(inp):
+        seen.append(inp.t)
+        return np.array([9.81 + 0.5, 0.0, 0.0, 0.0, -0.5])
+
+    ts.simulate(ts.load_config(sets=["sim.duration=2.5", "sim.mode='sampled'", "controller.kind='python'",
+                                     "sim.feedback='state'", "sim.control_rate=100", "sim.on_slack='continue'"]),
+                controller=controller)
+    assert len(seen) == 250
+    np.testing.assert_allclose(seen, np.arange(250) / 100.0, rtol=0, atol=1e-12)

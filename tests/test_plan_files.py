@@ -334,3 +334,12 @@ def test_user_objects_are_checked():
         ts.simulate(cfg, trajectory=Outputs((3, 4)))
     with pytest.raises(TrajectoryConfigError, match=r"needs a method sample"):
         ts.simulate(cfg, trajectory=object())
+
+
+def test_before_the_first_and_after_the_last_waypoint_the_plan_holds_exactly_still(wp_csv):
+    """Outside the waypoints' span the plan holds the end values: every derivative is exactly zero (not just
+    small: the spline's own end derivatives are zero only to rounding)."""
+    s = sample(plan(wp_csv), [-3.0, -1e-3, 24.001, 30.0])
+    assert np.all(s.q[:, :, 1:] == 0.0) and np.all(s.f_L[:, 1:] == 0.0)
+    np.testing.assert_allclose(s.r[[0, 1]], np.tile(WAYPOINTS[0, 1:4], (2, 1)), atol=1e-12)
+    np.testing.assert_allclose(s.r[[2, 3]], np.tile(WAYPOINTS[-1, 1:4], (2, 1)), atol=1e-12)

@@ -265,3 +265,35 @@ def test_a_record_is_fitted_once_per_content(tmp_path, monkeypatch):
     replay(path)
     replay(path)
     assert len(fits) == 1
+
+
+def test_rate_columns_give_the_euler_rates_of_a_rolling_pitching_turning_platform(tmp_path):
+    """A platform that rolls, pitches and turns at once (every term of the Euler-rate map matters), recorded with
+    noisy attitude and exact rate columns: each component of the replayed omega_C improves on the fit without
+    the rates as the docs' weighting predicts (a wrong map from omega_C to the Euler rates would make it worse)."""
+    turning = make_platform({"kind": "ship", "ship": {**PLATFORM_DEFAULTS["ship"], "roll_amplitude": 0.35,
+                                                      "pitch_amplitude": 0.25}})
+    rate, fc = 50, 2.0
+    rng = np.random.default_rng(3)
+    t = np.arange(-5 * rate, 70 * rate + 1) / rate
+    s = turning.sample(t)
+    heading = 0.3 * t                                           # turn at 0.3 rad/s about the world vertical
+    c, sn = np.cos(heading), np.sin(heading)
+    Rz = np.zeros((len(t), 3, 3))
+    Rz[:, 0, 0], Rz[:, 0, 1], Rz[:, 1, 0], Rz[:, 1, 1], Rz[:, 2, 2] = c, -sn, sn, c, 1.0
+    R = Rz @ s.R
+    w = np.einsum("nji,nj->ni", s.R, np.tile([0.0, 0.0, 0.3], (len(t), 1))) + s.w[:, 0]   # R^T w_z + omega
+    q = R_to_quat(R) + rng.normal(0, 5e-4, (len(t), 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    rows = np.column_stack([t, s.p, q])
+    np.savetxt(tmp_path / "a.csv", rows, delimiter=",", header=",".join(HEADER), comments="", fmt="%.17g")
+    np.savetxt(tmp_path / "b.csv", np.column_stack([rows, w]), delimiter=",",
+               header=",".join(HEADER + ("wx", "wy", "wz")), comments="", fmt="%.17g")
+    k = np.flatnonzero((t >= 5) & (t <= 55))[::2]
+    tt, exact = t[k], w[k]
+    a = replay(tmp_path / "a.csv", cutoff=fc).sample(tt).w[:, 0]
+    b = replay(tmp_path / "b.csv", cutoff=fc).sample(tt).w[:, 0]
+    ratio = noise_std(1, rate, fc, 1, (2 * np.pi * fc) ** -2) / noise_std(1, rate, fc, 1)
+    for i in range(3):
+        rms_a, rms_b = np.sqrt(np.mean((a[:, i] - exact[:, i]) ** 2)), np.sqrt(np.mean((b[:, i] - exact[:, i]) ** 2))
+        assert rms_b < 1.25 * ratio * rms_a < rms_a, (i, rms_a, rms_b, ratio)

@@ -127,3 +127,28 @@ def test_cli_rejects_a_bad_verdicts_file_before_running(tmp_path, capsys, monkey
 
 def test_default_path_is_package_data():
     assert default_path().name == "verdicts.toml" and default_path().is_file()
+
+
+def _gate(tmp_path, shows, figures):
+    text = FAILS.replace('shows = "position_max <= 0.05"', f'shows = "{shows}"').replace(
+        '    also = [{ diagnostic = "linear:c", shows = "position_max > 0.05" }]\n', "")
+    return apply_verdicts([_claim(False)], load_verdicts(_write(tmp_path, text)), {"c_flat_road": figures})
+
+
+@pytest.mark.parametrize("op, value, holds", [
+    ("<", 0.05, False), ("<", 0.0499, True), ("<=", 0.05, True), ("<=", 0.0501, False),
+    (">", 0.05, False), (">", 0.0501, True), (">=", 0.05, True), (">=", 0.0499, False),
+    ("==", 0.05, True), ("==", 0.0501, False), ("!=", 0.05, False), ("!=", 0.0501, True)])
+def test_each_comparison_at_its_boundary(tmp_path, op, value, holds):
+    """`METRIC OP VALUE` is Python's comparison of the diagnostic's value with VALUE, the boundary included or not
+    as the operator says (a diagnostic whose condition is false fails the gate)."""
+    problems = _gate(tmp_path, f"position_max {op} 0.05", {"position_max": value})
+    assert (problems == []) == holds, problems
+
+
+def test_status_conditions_compare_the_first_word_of_the_status(tmp_path):
+    """`status == slack` reads the status's first word (the run's status text goes on: 'slack at t = ...')."""
+    fig = {"status": "slack at t = 12.3 s (f_L = -0.01 N)", "status_kind": "slack"}
+    assert _gate(tmp_path, "status == slack", fig) == []
+    assert _gate(tmp_path, "status != ok", fig) == []
+    assert _gate(tmp_path, "status == ok", fig) != []

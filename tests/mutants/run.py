@@ -29,7 +29,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 LIST = Path(__file__).resolve().parent / "mutants.toml"
-LAYERS = ("derivation", "generated", "runtime", "sensors", "platform", "trajectory", "sweep", "export", "report")
+LAYERS = ("derivation", "generated", "runtime", "sensors", "platform", "trajectory", "sweep", "export", "report",
+          "truth", "extensions", "controller", "mission", "inputs", "safety")
 
 
 @dataclass
