@@ -213,3 +213,15 @@ def test_faithful_gain_family_and_rule_grid():
     assert faithful.choose(rows)["chosen"] == 2.0
     rows[2]["position_rms"] = 2.1e-3
     assert faithful.choose(rows)["chosen"] == 4.0
+
+
+def test_faithful_tension_feedback_pays_out_when_the_tension_is_too_high():
+    """Winch J_W_bar l_ddot = tau_W_bar + f_L: the tension loop is negative feedback when a measured tension above
+    the desired one makes the drum pay out (tau_W_bar + f_L grows): at hover, d tau_W_bar / d f_L_hat = +k_f."""
+    from tethered_sim.physics.baseline import FaithfulGains
+
+    par = Params(m_R=1.3)
+    gains = FaithfulGains.from_bandwidth(3.0, k_f=2.5)
+    xb, plat, yd, pv = _hover_inputs(2.0, 3.0, 0.0, par)
+    tau = [evaluate("faithful_baseline", xb, plat, yd, gains.vector(), pv, [f], np.zeros(3))[0][4] for f in (2.8, 3.0, 3.2)]
+    np.testing.assert_allclose(np.diff(tau), [0.2 * 2.5] * 2, rtol=1e-12)
