@@ -644,15 +644,18 @@ def _start_sweep(tmp_path: Path, *extra: str) -> subprocess.Popen:
                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
 
 
-def _workers_of(p: subprocess.Popen, count: int, seconds: float = 60) -> set[int]:
+def _workers_of(p: subprocess.Popen, count: int, seconds: float = 60, name: str | None = None) -> set[int]:
+    """The live children of p once there are `count` of them (with `name`: once that many carry that process
+    name: a forked worker renames itself a moment after the fork)."""
     deadline = time.monotonic() + seconds
     while time.monotonic() < deadline:
-        kids = {c for c in _descendants(p.pid) if _alive(c)}
+        kids = {c for c in _descendants(p.pid) if _alive(c) and (name is None or _comm(c) == name)}
         if len(kids) >= count:
             return kids
         assert p.poll() is None, p.communicate()
         time.sleep(0.1)
-    raise AssertionError("the workers did not start")
+    raise AssertionError(f"the workers did not start{f' (named {name!r})' if name else ''}: "
+                         f"{[(c, _comm(c)) for c in _descendants(p.pid)]}")
 
 
 @linux_only
@@ -662,8 +665,7 @@ def test_sweep_terminated_writes_the_finished_runs(tmp_path):
     sig = signal.SIGTERM
     p = _start_sweep(tmp_path)
     try:
-        workers = _workers_of(p, 2)
-        assert {_comm(w) for w in workers} == {engines.WORKER_NAME}
+        workers = _workers_of(p, 2, name=engines.WORKER_NAME)
         time.sleep(5)                                    # a few groups of runs finish
         p.send_signal(sig)
         out, err = p.communicate(timeout=60)
@@ -685,7 +687,7 @@ def test_sweep_killed_leaves_no_workers(tmp_path):
     """SIGKILL to the parent: its workers die at once (parent-death signal); nothing is written."""
     p = _start_sweep(tmp_path)
     try:
-        workers = _workers_of(p, 2)
+        workers = _workers_of(p, 2, name=engines.WORKER_NAME)
         time.sleep(1)
         p.kill()
         p.wait(timeout=30)
