@@ -67,3 +67,11 @@ def test_a_biased_accelerometer_stops_the_extended_law_as_slack_on_the_rigid_tru
     by = {r["value"]: r for r in rows}
     assert by[0.1]["status"].startswith("slack") and by[0.1]["slack"] and by[0.1]["lost"]
     assert by[0.0]["status"] == "ok" and not by[0.0]["slack"]
+
+
+def test_a_bad_duration_is_bad_input_before_any_run(tmp_path, capsys):
+    """--duration -1 is refused with the key named and exit 2, nothing written (it once gave exit 0 and a
+    report of 198 settings "not run")."""
+    out = tmp_path / "rob"
+    assert main(["robustness", "--out", str(out), "--duration", "-1"]) == 2
+    assert "sim.duration" in capsys.readouterr().err and not out.exists()

@@ -38,6 +38,7 @@ from ..results.outdir import OutputDir
 from ..sim.log import col
 from ..world.wind import mil_f_8785c_low_altitude
 from .extension_runs import SWITCHES
+from .measures import position_error
 
 __all__ = ["CONTROLLERS", "EXTENSION", "FACTORS", "POSITION_LIMIT", "TENSION_LIMIT", "Setting", "boundaries",
            "boundary_text", "evaluate", "not_run", "report_dir", "run_settings", "settings", "write_report"]
@@ -114,7 +115,10 @@ class Setting(NamedTuple):
 
 
 def settings(duration: float | None = None) -> list[Setting]:
+    """Every (factor, value, controller) setting. A bad `duration` is bad input (ConfigError, from the nominal
+    configuration), not 198 settings "not run"."""
     extra = [f"sim.duration={duration!r}"] if duration is not None else []
+    load_config(sets=NOMINAL + extra)
     return [Setting(f, v, c, NOMINAL + sets + FACTORS[f][3](v) + extra)
             for f in FACTORS for v in FACTORS[f][2] for c, _, sets in CONTROLLERS]
 
@@ -122,16 +126,7 @@ def settings(duration: float | None = None) -> list[Setting]:
 def _position_error(log: np.ndarray, settle: float) -> float | None:
     """max |r - r_d| after the settling time, r = l d(phi, delta) in the platform frame."""
     late = log[:, col("t")] >= settle
-    if not late.any():
-        return None
-
-    def r(l, phi, delta):
-        return np.c_[l * np.cos(delta) * np.cos(phi), -l * np.sin(delta), l * np.cos(delta) * np.sin(phi)]
-
-    L = log[late]
-    got = r(L[:, col("l")], L[:, col("phi")], L[:, col("delta")])
-    want = r(L[:, col("l_d")], L[:, col("phi_d")], L[:, col("delta_d")])
-    return float(np.max(np.linalg.norm(got - want, axis=1)))
+    return float(np.max(position_error(log[late]))) if late.any() else None
 
 
 def not_run(s: Setting, reason: str) -> dict:
@@ -281,7 +276,8 @@ def figures(rows: list[dict], out_dir) -> list:
         elif logx:
             axes[1].set_xscale("log")
         axes[1].set_xlabel(f"{label} [{unit}]")
-        axes[0].legend(fontsize=7, framealpha=0.6)
+        if axes[0].get_legend_handles_labels()[0]:          # none when every setting of the factor was not run
+            axes[0].legend(fontsize=7, framealpha=0.6)
         axes[0].set_title(label + ("\nnot run (no generated step on this truth): " + ", ".join(absent)
                                    if absent else ""), fontsize=9 if absent else None)
         fig.text(0.01, 0.005, "squares: the tether went slack; crosses: the run stopped (at 1 if no error); "
