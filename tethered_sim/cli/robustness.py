@@ -1,11 +1,9 @@
 """`tethered-sim robustness`: scan tether stiffness, rotor lag and wind for our law and the baselines."""
 from __future__ import annotations
 
-import sys
-
 from ..errors import TetheredSimError
 from ..paper import robustness
-from .common import fail
+from .common import fail, fraction_bar
 
 
 def add_parser(sub) -> None:
@@ -29,19 +27,16 @@ def cmd_robustness(args) -> int:
     except TetheredSimError as exc:
         return fail(exc)
 
-    def progress(done, total):
-        if sys.stderr.isatty():
-            print(f"\r  {done}/{total} runs", end="", file=sys.stderr, flush=True)
-
+    bar, close = fraction_bar("robustness")
     try:
-        rows, wall = robustness.run_settings(items, progress)
+        rows, wall = robustness.run_settings(items, bar and (lambda done, total: bar(done / total)))
         robustness.write_report(args.out, rows, wall, plots=not args.no_plots)
     except TetheredSimError as exc:
         return fail(exc)
     except OSError as exc:
         return fail(f"cannot write the report to {args.out!r}: {exc.strerror or exc}", 1)
-    if sys.stderr.isatty():
-        print(file=sys.stderr)
+    finally:
+        close()
     for b in robustness.boundaries(rows):
         lost, slack = robustness.boundary_text(b)
         print(f"{b['factor']:<10} {b['controller']:<17} tracking lost: {lost:<15} slack: {slack}")

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import PlanError, TrajectoryConfigError
+from ..physics.rotations import link_direction
 from . import jets as J
 from .jets import Jet
 from .memo import SampleMemo
@@ -47,7 +48,7 @@ class DesiredSample:
         t = np.array(t, dtype=float, ndmin=1)
         q, f_L, psi = (np.asarray(a, dtype=float) for a in (q, f_L, psi))
         l, phi, delta = q[:, 0, 0], q[:, 1, 0], q[:, 2, 0]
-        r = l[:, None] * np.stack([np.cos(delta) * np.cos(phi), -np.sin(delta), np.cos(delta) * np.sin(phi)], 1)
+        r = l[:, None] * link_direction(phi, delta).T
         return cls(t=t, q=q, f_L=f_L, psi=psi, r=r)
 
 

@@ -33,6 +33,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import TrajectoryConfigError
+from ..physics.rotations import link_direction
 from .desired import ORDER, SAMPLE_BLOCK, Trajectory, joint_from_position
 from .jets import Jet
 from . import splines, tables
@@ -83,8 +84,7 @@ class SplineTrajectory(Trajectory):
             else:
                 q[b] = np.transpose(pos, (1, 2, 0))
                 l, phi, delta = pos[0, :, 0], pos[0, :, 1], pos[0, :, 2]
-                r_all[b] = l[:, None] * np.stack([np.cos(delta) * np.cos(phi), -np.sin(delta),
-                                                  np.cos(delta) * np.sin(phi)], 1)
+                r_all[b] = l[:, None] * link_direction(phi, delta).T
             f_L[b] = self.tension.derivs(tb, 2)[:, :, 0].T
             psi[b] = self.yaw.derivs(tb, 2)[:, :, 0].T
         return q, f_L, r_all, psi
