@@ -25,7 +25,10 @@ import argparse
 import hashlib
 import importlib.util
 import json
+import os
+import shutil
 import sys
+import tempfile
 from pathlib import Path
 
 import casadi as ca
@@ -37,6 +40,31 @@ from .layout import PARAMS, PLATFORM, U, X_BAR, YD, manifest_entry
 from .program import Program
 
 MODULE = "user_step"
+
+
+OUTPUTS = (f"{MODULE}.c", "manifest.json")   # what this tool writes into --out, and nothing else
+
+
+class LawError(ValueError):
+    """LAW.py does not define a law of the expected form."""
+
+
+def foreign_outputs(out: Path) -> list[str]:
+    """The files of OUTPUTS in `out` that this tool did not write (a user's own files of those names): a
+    user_step.c without the generated banner, a manifest.json without the law's hash."""
+    foreign = []
+    for name in OUTPUTS:
+        f = out / name
+        if not f.exists():
+            continue
+        try:
+            ours = (f.read_text(errors="replace").startswith("/* GENERATED FILE -- DO NOT EDIT.") if name.endswith(".c")
+                    else "law_sha256" in json.loads(f.read_text()))
+        except (OSError, ValueError, TypeError):
+            ours = False
+        if not ours:
+            foreign.append(name)
+    return foreign
 
 
 def _load(path: Path):
@@ -62,21 +90,33 @@ def law_function(path: Path) -> ca.Function:
         tr = SXTranslator(Program(), leaves)
         u = ca.vertcat(*[tr(e) for e in exprs])
     else:
-        raise SystemExit(f"{path}: defines neither law(x_bar, f_L_hat, platform, yd, params) (CasADi) nor "
-                         "sympy_law(...) (SymPy)")
+        raise LawError(f"{path}: defines neither law(x_bar, f_L_hat, platform, yd, params) (CasADi) nor "
+                       "sympy_law(...) (SymPy)")
     if u.numel() != U.size:
-        raise SystemExit(f"{path}: the law returns {u.numel()} values; it must return {U.size} "
-                         "(f_R, tau_R (3), tau_W_bar)")
+        raise LawError(f"{path}: the law returns {u.numel()} values; it must return {U.size} "
+                       "(f_R, tau_R (3), tau_W_bar)")
     return ca.Function("user_law", ins, [u], ["x_bar", "f_L_hat", "platform", "yd", "params"], ["u"], CSE)
 
 
 def generate(law_path: Path, out: Path) -> dict:
     """Write DIR/user_step.c and DIR/manifest.json for the law in law_path; returns the manifest."""
+    law = law_function(law_path)                 # a bad LAW.py fails before the (slower) building blocks
     fn = building_blocks()
-    fn["user_law"] = law_function(law_path)
+    fn["user_law"] = law
     steps = step.build(fn, controllers=(step.UserLaw,))
     stamp = source_stamp()
     out.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{MODULE}.tmp-", dir=out))    # written there, then renamed into out
+    try:
+        _write(tmp, law_path, fn, steps, stamp)
+        for name in OUTPUTS:
+            os.replace(tmp / name, out / name)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return json.loads((out / "manifest.json").read_text())
+
+
+def _write(out: Path, law_path: Path, fn: dict, steps: list, stamp: str) -> None:
     write_c(out, MODULE, [fn["user_law"], *steps], stamp,
             origin=f"{law_path.name} by `python -m derivation.user_controller` (the fused step of derivation/step.py)")
     project = json.loads((ROOT / "generated" / "manifest.json").read_text())
@@ -94,7 +134,6 @@ def generate(law_path: Path, out: Path) -> dict:
         "constants": {"chunk": step.CHUNK},
     }
     (out / "manifest.json").write_text(json.dumps(man, indent=2, sort_keys=True) + "\n")
-    return man
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -103,10 +142,22 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("law", type=Path, help="LAW.py defining law(x_bar, f_L_hat, platform, yd, params)")
     parser.add_argument("--out", type=Path, required=True, help="output directory (controller.library)")
     args = parser.parse_args(argv)
-    if not args.law.is_file():
-        print(f"{parser.prog}: error: {args.law}: no such file", file=sys.stderr)
+    def fail(message: str) -> int:
+        print(f"{parser.prog}: error: {message}", file=sys.stderr)
         return 2
-    man = generate(args.law, args.out)
+
+    if not args.law.is_file():
+        return fail(f"{args.law}: no such file")
+    if args.out.exists() and not args.out.is_dir():
+        return fail(f"--out {args.out}: exists and is not a directory")
+    foreign = foreign_outputs(args.out) if args.out.is_dir() else []
+    if foreign:
+        return fail(f"--out {args.out}: holds {', '.join(foreign)} that this tool did not write; "
+                    "refusing to replace (choose another --out)")
+    try:
+        man = generate(args.law, args.out)
+    except LawError as exc:
+        return fail(str(exc))
     ops = man["functions"]["user_law"]["arithmetic_ops"]
     print(f"user law: {ops} arithmetic ops; steps {', '.join(n for n in man['functions'] if n.startswith('chunk_'))} "
           f"in {args.out / (MODULE + '.c')}")

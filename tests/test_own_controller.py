@@ -173,3 +173,22 @@ def test_the_controller_time_is_the_runs_across_input_blocks():
                 controller=controller)
     assert len(seen) == 250
     np.testing.assert_allclose(seen, np.arange(250) / 100.0, rtol=0, atol=1e-12)
+
+
+def test_user_controller_refuses_files_it_did_not_write_and_bad_laws(tmp_path):
+    """`python -m derivation.user_controller` replaces only its own user_step.c / manifest.json; a user's file
+    of that name is refused (exit 2, untouched), as is a LAW.py without a law (exit 2, nothing written)."""
+    def gen(law, out):
+        return subprocess.run([sys.executable, "-m", "derivation.user_controller", str(law), "--out", str(out)],
+                              cwd=ROOT, capture_output=True, text=True, timeout=300)
+
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "manifest.json").write_text("my notes\n")
+    r = gen(EXAMPLE, mine)
+    assert r.returncode == 2 and "did not write" in r.stderr and "Traceback" not in r.stderr
+    assert (mine / "manifest.json").read_text() == "my notes\n" and not (mine / "user_step.c").exists()
+    bad = tmp_path / "bad.py"
+    bad.write_text("x = 1\n")
+    r = gen(bad, tmp_path / "out")
+    assert r.returncode == 2 and "defines neither" in r.stderr and not (tmp_path / "out").exists()
