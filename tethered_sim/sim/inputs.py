@@ -21,6 +21,7 @@ from ..errors import PlatformConfigError
 from ..layout import EXO, FLAGS, PLATFORM, YD
 from ..native import cdll, manifest
 from ..world import sensors
+from .truth import WindBlocks
 
 __all__ = ["BLOCK_STEPS", "Block", "Kernel", "RunInputs", "Tables", "block_steps", "exo_rows", "truncate_platform"]
 
@@ -175,8 +176,6 @@ class RunInputs:
         meas = sensors.PlatformErrors(self._platform_spec, self._seed)
         wind = None
         if self._wind is not None:                       # the air velocity: sim.truth, seeded like the sensors
-            from .truth import WindBlocks
-
             wind = WindBlocks(self._wind, self.dt, self._seed)
         size = min(size, self.n_pad)
         buf = np.zeros((2 * size + 1, EXO.size))            # rows at the steps, then at the mid-steps
