@@ -1,6 +1,6 @@
 /* GENERATED FILE -- DO NOT EDIT.
  * Generated from derivation/baseline.py by `make generate` (python -m derivation.generate).
- * stamp: ec228821b0a9c7d1 (sympy 1.14.0, casadi 3.8.2)
+ * stamp: a45cea630d21b9e9 (sympy 1.14.0, casadi 3.8.2)
  * Functions (inputs -> outputs, dense column vectors, doubles):
  *   baseline(x_bar[22], platform[33], yd[21], gains[21], params[6], f_L_hat[1]) -> (u[5]); 312 arithmetic ops
  *   faithful_baseline(x_bar[22], platform[33], yd[21], gains[21], params[6], f_L_hat[1], s_cart[3]) -> (u[5], e_cart[3]); 224 arithmetic ops

@@ -1,6 +1,6 @@
 /* GENERATED FILE -- DO NOT EDIT.
  * Generated from derivation/batch.py by `make generate` (python -m derivation.generate).
- * stamp: ec228821b0a9c7d1 (sympy 1.14.0, casadi 3.8.2)
+ * stamp: a45cea630d21b9e9 (sympy 1.14.0, casadi 3.8.2)
  * Lane-batched (8 runs per call) kernels tethered_batch_<name> of the step functions
  * below (derivation/step.py); each lane reproduces the scalar step bit for bit:
  *   step_continuous(x[13], c[36], exo_a[78], exo_b[78], exo_c[78], noise[12], par[62], dt[1]) -> (x_next[13], c_next[36], log[34], code[1], diag[6]); 13149 arithmetic ops

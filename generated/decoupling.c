@@ -1,6 +1,6 @@
 /* GENERATED FILE -- DO NOT EDIT.
  * Generated from derivation/decoupling.py by `make generate` (python -m derivation.generate).
- * stamp: ec228821b0a9c7d1 (sympy 1.14.0, casadi 3.8.2)
+ * stamp: a45cea630d21b9e9 (sympy 1.14.0, casadi 3.8.2)
  * Functions (inputs -> outputs, dense column vectors, doubles):
  *   decoupling(x_bar[22], platform[33], params[6]) -> (b_bar[5], E_bar[25], y[5], y_dot[5], q_ddd[3]); 1877 arithmetic ops
  *   control(x_bar[22], platform[33], yd[21], s_int[5], gains[21], params[6]) -> (u_bar[5], xi[5]); 2184 arithmetic ops

@@ -1,6 +1,6 @@
 /* GENERATED FILE -- DO NOT EDIT.
  * Generated from derivation/exo.py by `make generate` (python -m derivation.generate).
- * stamp: ec228821b0a9c7d1 (sympy 1.14.0, casadi 3.8.2)
+ * stamp: a45cea630d21b9e9 (sympy 1.14.0, casadi 3.8.2)
  * Map kernels tethered_exo_<name>(n, t, par, rows, stride): the functions below at n times, 8
  * times per instruction, each output entry written to its column of a row (derivation/batch.py):
  *   platform_road(t[1], platform_road[14]) -> (platform[33], p_C[3], p_C_dot[3], p_C_ddot[3], R_C[9], w_C[3], yd_psi[3]); 1343 arithmetic ops

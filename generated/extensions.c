@@ -1,6 +1,6 @@
 /* GENERATED FILE -- DO NOT EDIT.
  * Generated from derivation/extensions.py by `make generate` (python -m derivation.generate).
- * stamp: ec228821b0a9c7d1 (sympy 1.14.0, casadi 3.8.2)
+ * stamp: a45cea630d21b9e9 (sympy 1.14.0, casadi 3.8.2)
  * Functions (inputs -> outputs, dense column vectors, doubles):
  *   winch_observer(z_winch[3], w_2[1], tau_W_bar[1], J_W_bar[1], omega[1]) -> (z_winch_dot[3]); 13 arithmetic ops
  *   mass_from_tension(f_R[1], w_5[3], f_L_hat[1], m_fallback[1]) -> (m_star[1]); 21 arithmetic ops

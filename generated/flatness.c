@@ -1,6 +1,6 @@
 /* GENERATED FILE -- DO NOT EDIT.
  * Generated from derivation/flatness.py by `make generate` (python -m derivation.generate).
- * stamp: ec228821b0a9c7d1 (sympy 1.14.0, casadi 3.8.2)
+ * stamp: a45cea630d21b9e9 (sympy 1.14.0, casadi 3.8.2)
  * Functions (inputs -> outputs, dense column vectors, doubles):
  *   flatness(yd[21], platform[33], params[6]) -> (x_bar[22], u[5], u_bar[5]); 2149 arithmetic ops
  */

@@ -1,6 +1,6 @@
 /* GENERATED FILE -- DO NOT EDIT.
  * Generated from derivation/model.py by `make generate` (python -m derivation.generate).
- * stamp: ec228821b0a9c7d1 (sympy 1.14.0, casadi 3.8.2)
+ * stamp: a45cea630d21b9e9 (sympy 1.14.0, casadi 3.8.2)
  * Functions (inputs -> outputs, dense column vectors, doubles):
  *   model(x_bar[22], platform[33], params[6]) -> (Y[4]); 159 arithmetic ops
  */

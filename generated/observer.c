@@ -1,6 +1,6 @@
 /* GENERATED FILE -- DO NOT EDIT.
  * Generated from derivation/observer.py by `make generate` (python -m derivation.generate).
- * stamp: ec228821b0a9c7d1 (sympy 1.14.0, casadi 3.8.2)
+ * stamp: a45cea630d21b9e9 (sympy 1.14.0, casadi 3.8.2)
  * Functions (inputs -> outputs, dense column vectors, doubles):
  *   attitude(R_C[9], w_34[2], w_5[3], w_7[3], f_R[1], m_R[1], h_W[3]) -> (R_R[9], w_8[1], s1_x_h[1]); 140 arithmetic ops
  *   observer_rhs(z_hat[6], R_hat[9], f_tau[2], platform[33], w_z[3], params[6], hgo[2]) -> (z_hat_dot[6]); 171 arithmetic ops

@@ -1,6 +1,6 @@
 /* GENERATED FILE -- DO NOT EDIT.
  * Generated from derivation/step.py by `make generate` (python -m derivation.generate).
- * stamp: ec228821b0a9c7d1 (sympy 1.14.0, casadi 3.8.2)
+ * stamp: a45cea630d21b9e9 (sympy 1.14.0, casadi 3.8.2)
  * Functions (inputs -> outputs, dense column vectors, doubles):
  *   stage(x[13], c[36], exo[78], noise[12], par[62]) -> (x_dot[13], c_dot[36], log[34], diag[6], u[5]); 3191 arithmetic ops
  *   sample_update(x[13], c[36], exo[78], noise[12], par[62], flags[13], T_c[1]) -> (c_next[36], w_8[1], s1_x_h[1], R_hat[9], truth_q[7], cos_delta[1]); 4064 arithmetic ops

@@ -1,6 +1,6 @@
 /* GENERATED FILE -- DO NOT EDIT.
  * Generated from derivation/step_ext.py by `make generate` (python -m derivation.generate).
- * stamp: ec228821b0a9c7d1 (sympy 1.14.0, casadi 3.8.2)
+ * stamp: a45cea630d21b9e9 (sympy 1.14.0, casadi 3.8.2)
  * Functions (inputs -> outputs, dense column vectors, doubles):
  *   step_continuous_ext(x[13], c[83], exo_a[78], exo_b[78], exo_c[78], noise[19], par[72], dt[1]) -> (x_next[13], c_next[83], log[74], code[1], diag[6]); 15475 arithmetic ops
  *   step_sampled_ext(x[13], c[83], exo_a[78], exo_b[78], exo_c[78], noise[19], par[72], dt[1], flags[20], T_c[1]) -> (x_next[13], c_next[83], log[74], code[1], diag[6]); 7162 arithmetic ops

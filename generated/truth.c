@@ -1,6 +1,6 @@
 /* GENERATED FILE -- DO NOT EDIT.
  * Generated from derivation/truth.py by `make generate` (python -m derivation.generate).
- * stamp: ec228821b0a9c7d1 (sympy 1.14.0, casadi 3.8.2)
+ * stamp: a45cea630d21b9e9 (sympy 1.14.0, casadi 3.8.2)
  * Functions (inputs -> outputs, dense column vectors, doubles):
  *   truth(x[13], u[5], platform_w[9], params_t[9]) -> (x_dot[13], f_L[1], acc[3], l[1], l_dot[1]); 326 arithmetic ops
  *   relative(x[13], p_C[3], p_C_dot[3], R_C[9], w_C[3], o[3]) -> (q[3], q_dot[3], R_R[9]); 175 arithmetic ops

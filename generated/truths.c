@@ -1,6 +1,6 @@
 /* GENERATED FILE -- DO NOT EDIT.
  * Generated from derivation/truths.py by `make generate` (python -m derivation.generate).
- * stamp: ec228821b0a9c7d1 (sympy 1.14.0, casadi 3.8.2)
+ * stamp: a45cea630d21b9e9 (sympy 1.14.0, casadi 3.8.2)
  * Functions (inputs -> outputs, dense column vectors, doubles):
  *   step_continuous_rigidx(x[18], c[36], exo_a[78], exo_b[78], exo_c[78], noise[12], par[62], dt[1]) -> (x_next[18], c_next[36], log[42], code[1], diag[6]); 13886 arithmetic ops
  *   step_sampled_rigidx(x[18], c[36], exo_a[78], exo_b[78], exo_c[78], noise[12], par[62], dt[1], flags[13], T_c[1]) -> (x_next[18], c_next[36], log[42], code[1], diag[6]); 6102 arithmetic ops
